@@ -1,0 +1,1 @@
+//! srdrone-bench (under construction).

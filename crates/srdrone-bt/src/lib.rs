@@ -1,0 +1,1 @@
+//! srdrone-bt (under construction).

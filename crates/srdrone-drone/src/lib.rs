@@ -1,0 +1,1 @@
+//! srdrone-drone (under construction).

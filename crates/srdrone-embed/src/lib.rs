@@ -1,0 +1,1 @@
+//! srdrone-embed (under construction).

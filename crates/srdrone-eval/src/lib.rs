@@ -1,0 +1,1 @@
+//! srdrone-eval (under construction).

@@ -1,0 +1,1 @@
+//! srdrone-mavlink (under construction).

@@ -1,0 +1,1 @@
+//! srdrone-msg (under construction).

@@ -1,0 +1,1 @@
+//! srdrone-reason (under construction).

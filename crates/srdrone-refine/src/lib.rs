@@ -1,0 +1,1 @@
+//! srdrone-refine (under construction).

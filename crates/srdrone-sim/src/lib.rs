@@ -1,0 +1,1 @@
+//! srdrone-sim (under construction).

@@ -1,0 +1,16 @@
+//! `srdrone experience` (not implemented yet).
+
+use std::process::ExitCode;
+
+/// Arguments of `srdrone experience`.
+#[derive(clap::Args, Debug)]
+pub struct Args {
+    /// Arguments (not implemented yet).
+    #[arg(trailing_var_arg = true, allow_hyphen_values = true)]
+    rest: Vec<String>,
+}
+
+/// Runs `srdrone experience`.
+pub fn run(args: Args) -> anyhow::Result<ExitCode> {
+    anyhow::bail!("`srdrone experience` is not implemented yet (args: {:?})", args.rest)
+}

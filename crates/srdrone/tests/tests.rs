@@ -1,0 +1,3 @@
+//! Integration tests of the `srdrone` binary. One module per topic.
+
+mod util;
