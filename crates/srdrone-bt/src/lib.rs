@@ -1,1 +1,5 @@
-//! srdrone-bt (under construction).
+//! srdrone-bt: a BehaviorTree.CPP-v4-compatible behavior tree engine
+//! (under construction).
+
+pub mod edit;
+pub mod manifest;
