@@ -1,5 +1,6 @@
 //! srdrone-bt: a BehaviorTree.CPP-v4-compatible behavior tree engine
 //! (under construction).
 
+pub mod document;
 pub mod edit;
 pub mod manifest;
