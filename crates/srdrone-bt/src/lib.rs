@@ -4,3 +4,4 @@
 pub mod document;
 pub mod edit;
 pub mod manifest;
+pub mod parse;
