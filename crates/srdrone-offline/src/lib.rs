@@ -1,0 +1,1 @@
+//! srdrone-offline (under construction).

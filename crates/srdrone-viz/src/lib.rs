@@ -1,0 +1,1 @@
+//! srdrone-viz (under construction).
