@@ -4,4 +4,7 @@
 pub mod document;
 pub mod edit;
 pub mod manifest;
+pub mod diff;
 pub mod parse;
+pub mod validate;
+pub mod write;

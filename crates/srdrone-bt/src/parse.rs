@@ -43,7 +43,7 @@ pub const MAX_DEPTH: usize = 256;
 /// Maximum size of one XML input, in bytes (16 MiB).
 pub const MAX_INPUT_BYTES: usize = 16 * 1024 * 1024;
 /// Maximum number of tree nodes in one document, includes counted.
-pub const MAX_NODES: usize = 200_000;
+pub const MAX_NODES: usize = 100_000;
 /// Maximum depth of nested `<include>`s.
 pub const MAX_INCLUDE_DEPTH: usize = 32;
 
@@ -639,7 +639,14 @@ fn parse_models(
                 "input_port" => PortDirection::Input,
                 "output_port" => PortDirection::Output,
                 "inout_port" => PortDirection::InOut,
-                "MetadataFields" => continue,
+                "MetadataFields" => {
+                    for md in p.children().filter(|c| c.is_element()) {
+                        if let Some(d) = md.attribute("description") {
+                            model.description = d.to_string();
+                        }
+                    }
+                    continue;
+                }
                 "description" => {
                     model.description = p.text().unwrap_or("").trim().to_string();
                     continue;
