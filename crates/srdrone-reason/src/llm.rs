@@ -284,7 +284,13 @@ impl LlmReasoner {
         let conv = |text: &str| -> Result<T, Vec<ValidationIssue>> {
             match extract_json(text) {
                 Ok(v) => {
-                    let issues = schema::validate(schema_ref, &v);
+                    // The modification converter checks edits itself, and
+                    // more leniently (it also takes the native EditOp form).
+                    let issues = if role == Role::Modify {
+                        Vec::new()
+                    } else {
+                        schema::validate(schema_ref, &v)
+                    };
                     if issues.is_empty() {
                         convert(&v)
                     } else {

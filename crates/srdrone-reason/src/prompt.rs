@@ -184,7 +184,7 @@ pub fn node_docs(manifest: &Manifest, only: Option<&[String]>) -> Result<String,
                 "type_name": p.type_name,
                 "unit": p.unit,
                 "format": p.format,
-                "range": p.range.map(|(a, b)| vec![a, b]),
+                "range": p.range.map(|(a, b)| vec![a.to_string(), b.to_string()]),
                 "default": p.default,
                 "description": p.description,
             })).collect::<Vec<_>>(),
@@ -399,7 +399,7 @@ pub fn reply_repair(
             "attempt": attempt,
             "issues": json!(issues),
             "truncated": truncated,
-            "schema": schema_text(schema),
+            "schema": serde_json::to_string(schema).unwrap_or_default(),
         }),
     )
 }
