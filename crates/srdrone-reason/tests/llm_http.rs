@@ -4,146 +4,19 @@
 //! markdown-wrapped replies, recording and replay, and the repair loop.
 //! Nothing here reaches the internet.
 
+mod fixtures;
 mod mock;
+
+use fixtures::*;
 
 use std::time::Duration;
 
 use mock::{MockServer, Reply};
 use serde_json::json;
 use srdrone_bt::edit::EditOp;
-use srdrone_bt::manifest::{Manifest, NodeKind, NodeModel, PortDirection, PortModel};
 use srdrone_reason::*;
 
 const KEY: &str = "sk-test-SECRET-7d1f";
-
-fn port(
-    name: &str,
-    dir: PortDirection,
-    ty: &str,
-    unit: Option<&str>,
-    format: Option<&str>,
-) -> PortModel {
-    PortModel {
-        name: name.into(),
-        direction: dir,
-        type_name: ty.into(),
-        description: format!("the {name}"),
-        default: None,
-        unit: unit.map(Into::into),
-        range: None,
-        format: format.map(Into::into),
-    }
-}
-
-fn node(id: &str, kind: NodeKind, builtin: bool, ports: Vec<PortModel>) -> NodeModel {
-    NodeModel {
-        id: id.into(),
-        kind,
-        description: format!("{id} does its job"),
-        ports,
-        builtin,
-    }
-}
-
-fn manifest() -> Manifest {
-    use PortDirection::*;
-    let mut fwd = port("MoveForward_distance", Input, "Distance", Some("m"), None);
-    fwd.range = Some((0.0, 10.0));
-    Manifest {
-        nodes: vec![
-            node(
-                "TakeOff",
-                NodeKind::Action,
-                false,
-                vec![port(
-                    "takeoff_target",
-                    Input,
-                    "Position3D",
-                    Some("m"),
-                    Some("x;y;z"),
-                )],
-            ),
-            node(
-                "FlyToCoordinates",
-                NodeKind::Action,
-                false,
-                vec![port(
-                    "coordinates",
-                    Input,
-                    "Position3D",
-                    Some("m"),
-                    Some("x;y;z"),
-                )],
-            ),
-            node("MoveForward", NodeKind::Action, false, vec![fwd]),
-            node(
-                "ForwardDetectFrame",
-                NodeKind::Action,
-                false,
-                vec![port(
-                    "FramePosition",
-                    Output,
-                    "Position3D",
-                    Some("m"),
-                    Some("x;y;z"),
-                )],
-            ),
-            node("Land", NodeKind::Action, false, vec![]),
-            node("Sequence", NodeKind::Control, true, vec![]),
-            node("Fallback", NodeKind::Control, true, vec![]),
-            node(
-                "RetryUntilSuccessful",
-                NodeKind::Decorator,
-                true,
-                vec![port("num_attempts", Input, "int", None, None)],
-            ),
-        ],
-    }
-}
-
-fn tree(body: &str) -> String {
-    format!("<root BTCPP_format=\"4\">\n  <BehaviorTree ID=\"MainTree\">\n    <Sequence>{body}</Sequence>\n  </BehaviorTree>\n</root>")
-}
-
-fn plan_request() -> PlanRequest {
-    PlanRequest {
-        instruction: "Take off, fly through the frame ahead and land".into(),
-        briefing: "A square frame stands about 3 m ahead.".into(),
-        manifest: manifest(),
-        experiences: vec![RetrievedExperience {
-            task: "Cross the red frame".into(),
-            layer: Layer::Action,
-            operation: "Read the frame position from the blackboard".into(),
-            rationale: "the frame is not exactly where the briefing says".into(),
-            snapshot: None,
-            similarity: Some(0.82),
-        }],
-        profile: "sim-quad".into(),
-        notes: String::new(),
-        previous: vec![],
-    }
-}
-
-fn judge_request() -> JudgeRequest {
-    JudgeRequest {
-        evaluator: EvaluatorKind::Continuous,
-        instruction: "Fly through the frame".into(),
-        briefing: String::new(),
-        tree_xml: tree("<Land/>"),
-        evidence: "1. During [t0, t1]: TakeOff ...\n2. During [t1, t2]: collided with frame".into(),
-        evidence_json: None,
-        node_paths: vec![
-            "MainTree/Sequence[0]".into(),
-            "MainTree/Sequence[0]/Land[0]".into(),
-        ],
-    }
-}
-
-fn verdict_json() -> serde_json::Value {
-    json!({"success": false, "explanation": "line 2 shows a collision with the frame",
-           "failing_node": "MainTree/Sequence[0]/Land[0]", "layer": "action",
-           "confidence": 0.9, "evidence_line": 2})
-}
 
 struct Opts {
     provider: &'static str,
@@ -471,34 +344,6 @@ fn markdown_wrapped_replies() {
     let p = r.plan(&plan_request()).unwrap();
     assert_eq!(p.value.xml, xml);
     assert_eq!(p.value.rationale, "The plan lands at once.");
-}
-
-fn modify_request() -> ModifyRequest {
-    let mut strategy = StrategySpace::full(manifest());
-    strategy.allowed_operations = vec!["set_port".into(), "wrap".into(), "insert_child".into()];
-    ModifyRequest {
-        instruction: "Fly through the frame".into(),
-        tree_xml: tree("<ForwardDetectFrame FramePosition=\"{frame_position}\"/><Land/>"),
-        diagnosis: Diagnosis::Hierarchical {
-            flaws: Flaws {
-                items: vec![Flaw {
-                    layer: Layer::Logic,
-                    node_path: Some("MainTree/Sequence[0]/ForwardDetectFrame[0]".into()),
-                    description: "a single detection attempt fails when the frame is out of view"
-                        .into(),
-                }],
-            },
-            verdict: serde_json::from_value(verdict_json()).unwrap(),
-        },
-        strategy,
-        experiences: vec![],
-        node_paths: vec![
-            "MainTree/Sequence[0]".into(),
-            "MainTree/Sequence[0]/ForwardDetectFrame[0]".into(),
-            "MainTree/Sequence[0]/Land[1]".into(),
-        ],
-        previous: vec![],
-    }
 }
 
 #[test]

@@ -1,0 +1,128 @@
+//! The scripted test double and the edit repair loop.
+
+mod fixtures;
+
+use fixtures::*;
+use srdrone_bt::edit::EditOp;
+use srdrone_reason::*;
+
+fn verdict() -> Verdict {
+    serde_json::from_value(verdict_json()).unwrap()
+}
+
+#[test]
+fn scripted_replays_in_order_and_keeps_requests() {
+    let r = ScriptedReasoner::new([
+        Scripted::Judge(verdict()),
+        Scripted::Analyze(Flaws::default()),
+        Scripted::Decline(Role::Plan, "instruction not understood".into()),
+    ])
+    .with_tokens_per_call(7);
+    let v = r.judge(&judge_request()).unwrap();
+    assert_eq!(v.value, verdict());
+    assert_eq!(v.record.prompt_tokens, 7);
+    // Wrong role: a clear error, the reply stays queued.
+    let e = r.judge(&judge_request()).unwrap_err();
+    assert!(
+        e.to_string().contains("next scripted reply is for analyze"),
+        "{e}"
+    );
+    assert_eq!(r.remaining(), 2);
+    let req = AnalyzeRequest {
+        instruction: "x".into(),
+        briefing: String::new(),
+        tree_xml: tree("<Land/>"),
+        verdict: verdict(),
+        evidence: String::new(),
+        node_paths: vec![],
+    };
+    assert!(r.analyze(&req).unwrap().value.items.is_empty());
+    let e = r.plan(&plan_request()).unwrap_err();
+    assert_eq!(e.to_string(), "cannot plan: instruction not understood");
+    let e = r.plan(&plan_request()).unwrap_err();
+    assert!(e
+        .to_string()
+        .contains("no scripted reply left for a plan call"));
+    assert_eq!(r.received().len(), 5);
+    assert!(
+        matches!(&r.received()[0], Received::Judge(j) if j.evaluator == EvaluatorKind::Continuous)
+    );
+    // No free completion from a double that has none scripted.
+    assert!(matches!(r.info().kind, ReasonerKind::Scripted));
+}
+
+fn modification(decorator: &str) -> Modification {
+    Modification {
+        experiences: vec![Experience {
+            layer: Layer::Logic,
+            operation: format!("Wrap ForwardDetectFrame in {decorator}"),
+            rationale: "retry the detection".into(),
+            edits: vec![EditOp::Wrap {
+                path: "MainTree/Sequence[0]/ForwardDetectFrame[0]".into(),
+                decorator: decorator.into(),
+                ports: [("num_attempts".to_string(), "5".to_string())].into(),
+            }],
+        }],
+    }
+}
+
+#[test]
+fn modify_with_repair_feeds_rejections_back() {
+    let r = ScriptedReasoner::new([
+        Scripted::Modify(modification("Retry")),
+        Scripted::Modify(modification("RetryUntilSuccessful")),
+    ]);
+    let validator = |m: &Modification| -> Result<(), Vec<ValidationIssue>> {
+        match m.edits().next() {
+            Some(EditOp::Wrap {
+                decorator, path, ..
+            }) if decorator != "RetryUntilSuccessful" => Err(vec![ValidationIssue::new(
+                "unknown_node",
+                format!("no decorator `{decorator}`"),
+            )
+            .at(path.clone())]),
+            _ => Ok(()),
+        }
+    };
+    let out = modify_with_repair(&r, &modify_request(), &validator, MAX_REPAIRS).unwrap();
+    assert_eq!(out.attempts(), 2);
+    assert_eq!(out.rejected[0][0].code, "unknown_node");
+    let got = r.received();
+    let Received::Modify(second) = &got[1] else {
+        panic!()
+    };
+    assert_eq!(second.previous.len(), 1);
+    assert_eq!(second.previous[0].modification, modification("Retry"));
+
+    // A validator that rejects without details still tells the reasoner.
+    let r = ScriptedReasoner::new((0..3).map(|_| Scripted::Modify(modification("X"))));
+    let err =
+        modify_with_repair(&r, &modify_request(), &|_: &Modification| Err(vec![]), 2).unwrap_err();
+    assert_eq!(err.records.len(), 3);
+    assert!(err.to_string().contains("rejected"), "{err}");
+    // Zero repairs allowed: one attempt only.
+    let r = ScriptedReasoner::new([Scripted::Modify(modification("X"))]);
+    let err =
+        modify_with_repair(&r, &modify_request(), &|_: &Modification| Err(vec![]), 0).unwrap_err();
+    assert_eq!(err.records.len(), 1);
+}
+
+#[test]
+fn provider_failure_mid_repair_keeps_the_records() {
+    let r = ScriptedReasoner::new([
+        Scripted::Plan(PlanReply {
+            xml: tree("<Hover/>"),
+            rationale: String::new(),
+        }),
+        Scripted::Fail(Role::Plan, "provider down".into()),
+    ]);
+    let err = plan_with_repair(
+        &r,
+        &plan_request(),
+        &|_: &str| Err(vec![ValidationIssue::new("bad", "bad")]),
+        2,
+    )
+    .unwrap_err();
+    assert_eq!(err.records.len(), 1, "the first attempt is still counted");
+    assert!(matches!(err.error, ReasonerError::Provider { .. }));
+}
