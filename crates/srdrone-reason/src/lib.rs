@@ -105,7 +105,7 @@ pub use llm::{
 pub use prompt::ChatMessage;
 pub use reasoner::{
     modify_with_repair, plan_with_repair, ModificationValidator, PlanValidator, Reasoner,
-    RepairError, Repaired, MAX_REPAIRS,
+    RepairError, Repaired, UsageTotals, MAX_REPAIRS,
 };
 pub use record::{request_key, RecordLine, RecordedError, Recorder, Replay};
 pub use scripted::{Received, Scripted, ScriptedReasoner};

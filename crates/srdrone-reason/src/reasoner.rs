@@ -43,6 +43,82 @@ pub trait Reasoner: Send + Sync {
     }
 }
 
+macro_rules! forward_reasoner {
+    ($($ptr:ty),*) => {$(
+        impl<R: Reasoner + ?Sized> Reasoner for $ptr {
+            fn info(&self) -> ReasonerInfo {
+                (**self).info()
+            }
+            fn plan(&self, req: &PlanRequest) -> Result<Answered<PlanReply>, ReasonerError> {
+                (**self).plan(req)
+            }
+            fn judge(&self, req: &JudgeRequest) -> Result<Answered<Verdict>, ReasonerError> {
+                (**self).judge(req)
+            }
+            fn analyze(&self, req: &AnalyzeRequest) -> Result<Answered<Flaws>, ReasonerError> {
+                (**self).analyze(req)
+            }
+            fn modify(&self, req: &ModifyRequest) -> Result<Answered<Modification>, ReasonerError> {
+                (**self).modify(req)
+            }
+            fn complete(&self, req: &CompleteRequest) -> Result<Answered<Completion>, ReasonerError> {
+                (**self).complete(req)
+            }
+        }
+    )*};
+}
+
+forward_reasoner!(Box<R>, std::sync::Arc<R>);
+
+/// Sums of [`CallRecord`]s (per episode, method or run).
+#[derive(Debug, Clone, Default, PartialEq, serde::Serialize, serde::Deserialize)]
+pub struct UsageTotals {
+    /// Reasoner calls.
+    pub calls: u64,
+    /// Replies requested (repairs included).
+    pub attempts: u64,
+    /// HTTP retries.
+    pub retries: u64,
+    /// Prompt tokens.
+    pub prompt_tokens: u64,
+    /// Completion tokens.
+    pub completion_tokens: u64,
+    /// Summed latency, ms.
+    pub latency_ms: u64,
+    /// Summed cost estimate; `None` once any call had no price.
+    pub cost_estimate_usd: Option<f64>,
+    /// True when any call's tokens were estimated.
+    pub tokens_estimated: bool,
+}
+
+impl UsageTotals {
+    /// Adds one call.
+    pub fn add(&mut self, r: &CallRecord) {
+        let first = self.calls == 0;
+        self.calls += 1;
+        self.attempts += u64::from(r.attempts);
+        self.retries += u64::from(r.retries);
+        self.prompt_tokens += r.prompt_tokens;
+        self.completion_tokens += r.completion_tokens;
+        self.latency_ms += r.latency_ms;
+        self.tokens_estimated |= r.tokens_estimated;
+        self.cost_estimate_usd = match (first, self.cost_estimate_usd, r.cost_estimate_usd) {
+            (true, _, c) => c,
+            (false, Some(a), Some(b)) => Some(a + b),
+            _ => None,
+        };
+    }
+
+    /// Totals of `records`.
+    pub fn of<'a>(records: impl IntoIterator<Item = &'a CallRecord>) -> Self {
+        let mut t = UsageTotals::default();
+        for r in records {
+            t.add(r);
+        }
+        t
+    }
+}
+
 /// The default number of repairs after a rejected plan or edit set (so at
 /// most 3 attempts in all), as the reasoners issue asks.
 pub const MAX_REPAIRS: u32 = 2;

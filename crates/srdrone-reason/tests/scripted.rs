@@ -126,3 +126,23 @@ fn provider_failure_mid_repair_keeps_the_records() {
     assert_eq!(err.records.len(), 1, "the first attempt is still counted");
     assert!(matches!(err.error, ReasonerError::Provider { .. }));
 }
+
+#[test]
+fn boxed_and_shared_reasoners_and_totals() {
+    let r: std::sync::Arc<dyn Reasoner> = std::sync::Arc::new(
+        ScriptedReasoner::new([Scripted::Judge(verdict()), Scripted::Judge(verdict())])
+            .with_tokens_per_call(10),
+    );
+    let boxed: Box<dyn Reasoner> = Box::new(r.clone());
+    let a = r.judge(&judge_request()).unwrap();
+    let b = boxed.judge(&judge_request()).unwrap();
+    let t = UsageTotals::of([&a.record, &b.record]);
+    assert_eq!((t.calls, t.prompt_tokens, t.completion_tokens), (2, 20, 20));
+    assert_eq!(t.cost_estimate_usd, Some(0.0));
+    let mut unpriced = a.record.clone();
+    unpriced.cost_estimate_usd = None;
+    assert_eq!(
+        UsageTotals::of([&a.record, &unpriced]).cost_estimate_usd,
+        None
+    );
+}
