@@ -122,13 +122,12 @@ impl NodePath {
             )
         };
         let mut parts = s.split('/');
-        let tree = parts.next().unwrap_or("").trim();
+        let tree = parts.next().unwrap_or("");
         if tree.is_empty() {
             return Err(bad("empty tree ID"));
         }
         let mut segments = Vec::new();
         for p in parts {
-            let p = p.trim();
             let (id, rest) = p
                 .rsplit_once('[')
                 .ok_or_else(|| bad("segment without `[index]`"))?;
@@ -180,9 +179,67 @@ pub fn child_path(parent: &str, id: &str, index: usize) -> String {
     format!("{parent}/{id}[{index}]")
 }
 
+/// Checks that `path` names a node of `doc` and returns it parsed, with the
+/// IDs exactly as in the document. IDs that themselves contain `/` or `[`
+/// (possible in explicit form, `<Action ID="a/b"/>`) are matched against the
+/// document's actual children.
+pub fn locate(doc: &Document, path: &str) -> Result<NodePath, EditError> {
+    let first = NodePath::parse(path).and_then(|np| resolve_parsed(doc, &np, path).map(|_| np));
+    match first {
+        Ok(np) => Ok(np),
+        Err(e) => locate_by_matching(doc, path).ok_or(e),
+    }
+}
+
+/// Backtracking match of `path` against the document's IDs.
+fn locate_by_matching(doc: &Document, path: &str) -> Option<NodePath> {
+    fn walk(n: &XmlNode, rest: &str, depth: usize, out: &mut Vec<(String, usize)>) -> bool {
+        if rest.is_empty() {
+            return true;
+        }
+        let Some(rest) = rest.strip_prefix('/') else {
+            return false;
+        };
+        if depth > crate::parse::MAX_DEPTH + 1 {
+            return false;
+        }
+        for (i, c) in n.children.iter().enumerate() {
+            let seg = format!("{}[{i}]", c.id);
+            if let Some(after) = rest.strip_prefix(seg.as_str()) {
+                out.push((c.id.clone(), i));
+                if walk(c, after, depth + 1, out) {
+                    return true;
+                }
+                out.pop();
+            }
+        }
+        false
+    }
+    for t in &doc.trees {
+        let Some(rest) = path
+            .strip_prefix(t.id.as_str())
+            .and_then(|r| r.strip_prefix('/'))
+        else {
+            continue;
+        };
+        let seg = format!("{}[0]", t.root.id);
+        let Some(after) = rest.strip_prefix(seg.as_str()) else {
+            continue;
+        };
+        let mut segments = vec![(t.root.id.clone(), 0)];
+        if walk(&t.root, after, 1, &mut segments) {
+            return Some(NodePath {
+                tree: t.id.clone(),
+                segments,
+            });
+        }
+    }
+    None
+}
+
 /// The node at `path`.
 pub fn resolve<'a>(doc: &'a Document, path: &str) -> Result<&'a XmlNode, EditError> {
-    let np = NodePath::parse(path)?;
+    let np = locate(doc, path)?;
     resolve_parsed(doc, &np, path)
 }
 
@@ -235,9 +292,8 @@ fn resolve_parsed<'a>(
 
 /// The node at `path`, mutably.
 pub fn resolve_mut<'a>(doc: &'a mut Document, path: &str) -> Result<&'a mut XmlNode, EditError> {
-    // Validate first (immutable), then walk mutably without checks.
-    let np = NodePath::parse(path)?;
-    resolve_parsed(doc, &np, path)?;
+    // Locate first (immutable), then walk mutably without checks.
+    let np = locate(doc, path)?;
     let tree = doc
         .trees
         .iter_mut()
@@ -740,8 +796,8 @@ fn count_err(path: &str, id: &str, min: usize, max: usize, after: usize) -> Edit
 }
 
 /// Parent path and index of a non-root node.
-fn split(path: &str) -> Result<(NodePath, NodePath, usize), EditError> {
-    let np = NodePath::parse(path)?;
+fn split(doc: &Document, path: &str) -> Result<(NodePath, NodePath, usize), EditError> {
+    let np = locate(doc, path)?;
     let parent = np.parent().ok_or_else(|| {
         EditError::new(
             EditErrorCode::RootNode,
@@ -787,7 +843,7 @@ fn apply_unchecked(
         EditOp::ReplaceNode { path, xml } | EditOp::ReplaceSubtree { path, xml } => {
             let old = resolve(doc, path)?;
             let mut new = ck.fragment(xml, path)?;
-            let np = NodePath::parse(path)?;
+            let np = locate(doc, path)?;
             let newpath = match np.parent() {
                 Some(p) => child_path(&p.to_string(), &new.id, np.index()),
                 None => child_path(&np.tree, &new.id, 0),
@@ -823,15 +879,15 @@ fn apply_unchecked(
                 ));
             }
             let new = ck.fragment(xml, parent)?;
-            let depth = NodePath::parse(parent)?.segments.len() + 1;
+            let depth = locate(doc, parent)?.segments.len() + 1;
             ck.subtree(&new, &child_path(parent, &new.id, *index), depth)?;
             resolve_mut(&mut out, parent)?.children.insert(*index, new);
         }
         EditOp::RemoveNode { path } => {
             resolve(doc, path)?;
-            let (_, parent, idx) = split(path)?;
+            let (_, parent, idx) = split(doc, path)?;
             let pstr = parent.to_string();
-            let p = resolve(doc, &pstr)?;
+            let p = resolve_parsed(doc, &parent, &pstr)?;
             let (min, max) = ck.limits(p, &pstr)?;
             if p.children.len() - 1 < min {
                 return Err(count_err(&pstr, &p.id, min, max, p.children.len() - 1));
@@ -844,8 +900,8 @@ fn apply_unchecked(
             index,
         } => {
             resolve(doc, path)?;
-            let (np, parent, idx) = split(path)?;
-            let dest = NodePath::parse(new_parent)?;
+            let (np, parent, idx) = split(doc, path)?;
+            let dest = locate(doc, new_parent)?;
             let d = resolve(doc, new_parent)?;
             if dest.tree == np.tree
                 && dest.segments.len() >= np.segments.len()
@@ -860,7 +916,7 @@ fn apply_unchecked(
             let (dmin, dmax) = ck.limits(d, new_parent)?;
             let same_parent = dest == parent;
             let pstr = parent.to_string();
-            let p = resolve(doc, &pstr)?;
+            let p = resolve_parsed(doc, &parent, &pstr)?;
             if !same_parent {
                 let (min, max) = ck.limits(p, &pstr)?;
                 if p.children.len() - 1 < min {
@@ -932,7 +988,7 @@ fn apply_unchecked(
                 ck.port(&w, k, v, path)?;
                 w.set_attr(k, v.clone());
             }
-            let np = NodePath::parse(path)?;
+            let np = locate(doc, path)?;
             if np.segments.len() + 1 > crate::parse::MAX_DEPTH {
                 return Err(EditError::new(
                     EditErrorCode::ChildCount,

@@ -80,6 +80,8 @@ pub enum ParseErrorKind {
     DuplicateModels,
     /// An invalid entry inside `<TreeNodesModel>`.
     BadModel,
+    /// Two attributes with the same (local) name on one element.
+    DuplicateAttribute,
     /// An `<include>` that (indirectly) includes itself.
     IncludeCycle,
     /// An `<include>` that cannot be resolved (e.g. `ros_pkg`).
@@ -104,6 +106,7 @@ impl ParseErrorKind {
             ParseErrorKind::DuplicateTree => "duplicate_tree",
             ParseErrorKind::DuplicateModels => "duplicate_models",
             ParseErrorKind::BadModel => "bad_model",
+            ParseErrorKind::DuplicateAttribute => "duplicate_attribute",
             ParseErrorKind::IncludeCycle => "include_cycle",
             ParseErrorKind::UnsupportedInclude => "unsupported_include",
             ParseErrorKind::Io => "io",
@@ -538,8 +541,22 @@ fn parse_node(
             pos: pos_of(xml, a.range_value().start),
         })
         .collect();
+    if let Some(dup) = attrs
+        .iter()
+        .enumerate()
+        .find(|(i, a)| attrs[..*i].iter().any(|b| b.name == a.name))
+        .map(|(_, a)| a)
+    {
+        return Err(ParseError::new(
+            ParseErrorKind::DuplicateAttribute,
+            dup.pos,
+            format!("attribute `{}` appears twice on <{tag}>", dup.name),
+        ));
+    }
     if v3 {
         map_v3(&mut id, &mut attrs);
+        let mut seen = HashSet::new();
+        attrs.retain(|a| seen.insert(a.name.clone()));
     }
     let mut children = Vec::new();
     for c in el.children().filter(|c| c.is_element()) {
@@ -558,6 +575,9 @@ fn parse_node(
 }
 
 fn rename_attr(attrs: &mut [Attr], from: &str, to: &str) {
+    if attrs.iter().any(|a| a.name == to) {
+        return;
+    }
     for a in attrs.iter_mut().filter(|a| a.name == from) {
         a.name = to.to_string();
     }
@@ -565,6 +585,7 @@ fn rename_attr(attrs: &mut [Attr], from: &str, to: &str) {
 
 /// Maps v3 node and port names to v4 (spec §15).
 fn map_v3(id: &mut String, attrs: &mut [Attr]) {
+    // A v3 attribute is renamed only when its v4 name is not written too.
     match id.as_str() {
         "SequenceStar" => *id = "SequenceWithMemory".into(),
         "RetryUntilSuccesful" => *id = "RetryUntilSuccessful".into(),

@@ -48,6 +48,8 @@ use crate::manifest::{Manifest, NodeKind, NodeModel};
 mod blackboard;
 mod child_count;
 mod document_rules;
+#[doc(hidden)]
+pub mod fuzz;
 mod literals;
 mod names;
 mod ports;

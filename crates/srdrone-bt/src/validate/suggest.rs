@@ -29,11 +29,16 @@ pub fn distance(a: &str, b: &str) -> usize {
 /// of the length, minimum 2 edits) — or one that contains `name`
 /// case-insensitively or is contained in it.
 pub fn closest<'a>(name: &str, candidates: impl IntoIterator<Item = &'a str>) -> Option<&'a str> {
+    // Long names get no suggestion (and cannot make this quadratic).
+    const MAX_LEN: usize = 100;
+    if name.len() > MAX_LEN {
+        return None;
+    }
     let limit = 2 * (name.chars().count() / 3).max(2);
     let lower = name.to_lowercase();
     let mut best: Option<(usize, &str)> = None;
     for c in candidates {
-        if c == name {
+        if c == name || c.len() > MAX_LEN {
             continue;
         }
         let mut d = distance(name, c);
