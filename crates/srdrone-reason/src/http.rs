@@ -151,6 +151,9 @@ pub struct HttpBackend {
     /// 0: send `response_format` as asked; 1: json_schema downgraded to
     /// json_object; 2: no `response_format` (after the provider rejected it).
     downgrade: Mutex<u8>,
+    /// Send `max_completion_tokens` instead of `max_tokens` (newer OpenAI
+    /// models reject the latter); switched on when a provider says so.
+    completion_tokens_field: std::sync::atomic::AtomicBool,
 }
 
 impl fmt::Debug for HttpBackend {
@@ -175,6 +178,10 @@ enum Attempt {
     Downgrade {
         message: String,
     },
+    /// The provider wants `max_completion_tokens`: switch and resend.
+    TokensField {
+        message: String,
+    },
     Fatal {
         status: Option<u16>,
         message: String,
@@ -193,11 +200,57 @@ fn is_loopback(url: &str) -> bool {
     matches!(host, "localhost" | "127.0.0.1" | "::1") || host.starts_with("127.")
 }
 
-/// Parses `Retry-After` as seconds (integer or decimal). HTTP dates are
-/// not parsed (the backoff applies then).
+/// Parses `Retry-After`: seconds (integer or decimal) or an HTTP date
+/// (`Wed, 21 Oct 2015 07:28:00 GMT`, measured from now; a date in the past
+/// means no wait).
 pub fn parse_retry_after(v: &str) -> Option<Duration> {
-    let s: f64 = v.trim().parse().ok()?;
-    (s.is_finite() && s >= 0.0).then(|| Duration::from_secs_f64(s))
+    let v = v.trim();
+    if let Ok(s) = v.parse::<f64>() {
+        return (s.is_finite() && s >= 0.0).then(|| Duration::from_secs_f64(s));
+    }
+    let at = parse_http_date(v)?;
+    let now = std::time::SystemTime::now()
+        .duration_since(std::time::UNIX_EPOCH)
+        .ok()?
+        .as_secs();
+    Some(Duration::from_secs(at.saturating_sub(now)))
+}
+
+/// Seconds since the Unix epoch of an IMF-fixdate (`Sun, 06 Nov 1994
+/// 08:49:37 GMT`).
+fn parse_http_date(v: &str) -> Option<u64> {
+    let parts: Vec<&str> = v.split_whitespace().collect();
+    let [_, day, month, year, time, "GMT"] = parts.as_slice() else {
+        return None;
+    };
+    let day: u64 = day.parse().ok()?;
+    let month = [
+        "Jan", "Feb", "Mar", "Apr", "May", "Jun", "Jul", "Aug", "Sep", "Oct", "Nov", "Dec",
+    ]
+    .iter()
+    .position(|m| m == month)? as u64
+        + 1;
+    let year: i64 = year.parse().ok()?;
+    let hms: Vec<u64> = time
+        .split(':')
+        .map(|x| x.parse().ok())
+        .collect::<Option<_>>()?;
+    let [h, m, s] = hms.as_slice() else {
+        return None;
+    };
+    if !(1..=31).contains(&day) || *h > 23 || *m > 59 || *s > 60 {
+        return None;
+    }
+    // Days from civil (proleptic Gregorian), H. Hinnant's algorithm.
+    let y = if month <= 2 { year - 1 } else { year };
+    let era = y.div_euclid(400);
+    let yoe = y - era * 400;
+    let mp = (month as i64 + 9) % 12;
+    let doy = (153 * mp + 2) / 5 + day as i64 - 1;
+    let doe = yoe * 365 + yoe / 4 - yoe / 100 + doy;
+    let days = era * 146_097 + doe - 719_468;
+    let secs = days * 86_400 + (*h * 3600 + *m * 60 + *s) as i64;
+    u64::try_from(secs).ok()
 }
 
 fn snippet(s: &str) -> String {
@@ -233,6 +286,7 @@ impl HttpBackend {
             limit: Semaphore::new(config.max_concurrency),
             jitter: Mutex::new(config.retry.jitter_seed),
             downgrade: Mutex::new(0),
+            completion_tokens_field: std::sync::atomic::AtomicBool::new(false),
             config,
             endpoint,
             client,
@@ -250,7 +304,15 @@ impl HttpBackend {
         body.insert("model".into(), json!(req.model));
         body.insert("messages".into(), json!(req.messages));
         body.insert("temperature".into(), json!(req.temperature));
-        body.insert("max_tokens".into(), json!(req.max_tokens));
+        let tokens_field = if self
+            .completion_tokens_field
+            .load(std::sync::atomic::Ordering::Relaxed)
+        {
+            "max_completion_tokens"
+        } else {
+            "max_tokens"
+        };
+        body.insert(tokens_field.into(), json!(req.max_tokens));
         let level = *self.downgrade.lock().unwrap_or_else(|e| e.into_inner());
         if let Some(rf) = &req.response_format {
             let is_schema = rf.get("type").and_then(Value::as_str) == Some("json_schema");
@@ -334,6 +396,16 @@ impl HttpBackend {
                 status: Some(status),
                 message: format!("provider answered HTTP {status}: {}", snippet(&text)),
                 retry_after,
+            };
+        }
+        if status == 400
+            && text.contains("max_completion_tokens")
+            && !self
+                .completion_tokens_field
+                .load(std::sync::atomic::Ordering::Relaxed)
+        {
+            return Attempt::TokensField {
+                message: snippet(&text),
             };
         }
         if status == 400 && req.response_format.is_some() && text.contains("response_format") {
@@ -436,7 +508,7 @@ impl ChatBackend for HttpBackend {
                 }
                 Attempt::Downgrade { message } => {
                     let mut level = self.downgrade.lock().unwrap_or_else(|e| e.into_inner());
-                    if *level >= 2 || downgrades >= 2 {
+                    if *level >= 2 || downgrades >= 3 {
                         return Err(ReasonerError::Provider {
                             role,
                             endpoint: self.endpoint.clone(),
@@ -447,6 +519,20 @@ impl ChatBackend for HttpBackend {
                     }
                     *level += 1;
                     downgrades += 1;
+                }
+                Attempt::TokensField { message } => {
+                    if downgrades >= 3 {
+                        return Err(ReasonerError::Provider {
+                            role,
+                            endpoint: self.endpoint.clone(),
+                            attempts,
+                            status: Some(400),
+                            message,
+                        });
+                    }
+                    downgrades += 1;
+                    self.completion_tokens_field
+                        .store(true, std::sync::atomic::Ordering::Relaxed);
                 }
                 Attempt::Fatal { status, message } => {
                     return Err(ReasonerError::Provider {
@@ -500,7 +586,17 @@ mod tests {
     fn retry_after_and_backoff() {
         assert_eq!(parse_retry_after("2"), Some(Duration::from_secs(2)));
         assert_eq!(parse_retry_after(" 0.5 "), Some(Duration::from_millis(500)));
-        assert_eq!(parse_retry_after("Wed, 21 Oct 2015 07:28:00 GMT"), None);
+        assert_eq!(
+            parse_http_date("Sun, 06 Nov 1994 08:49:37 GMT"),
+            Some(784_111_777)
+        );
+        assert_eq!(parse_http_date("Thu, 01 Jan 1970 00:00:00 GMT"), Some(0));
+        assert_eq!(
+            parse_retry_after("Wed, 21 Oct 2015 07:28:00 GMT"),
+            Some(Duration::ZERO)
+        );
+        assert_eq!(parse_retry_after("Wed, 21 Foo 2015 07:28:00 GMT"), None);
+        assert_eq!(parse_retry_after("soon"), None);
         assert_eq!(parse_retry_after("-1"), None);
         let b = HttpBackend::new(HttpConfig::new("http://127.0.0.1:9/v1")).unwrap();
         let b2 = HttpBackend::new(HttpConfig::new("http://127.0.0.1:9/v1")).unwrap();

@@ -654,3 +654,25 @@ fn downgrades_response_format_when_rejected() {
         json!({"type": "json_object"})
     );
 }
+
+#[test]
+fn switches_to_max_completion_tokens_when_asked() {
+    let server = MockServer::start(vec![
+        Reply::status(
+            400,
+            "{\"error\":{\"message\":\"Unsupported parameter: 'max_tokens'. Use 'max_completion_tokens' instead.\"}}",
+        ),
+        Reply::json(&verdict_json()),
+        Reply::json(&verdict_json()),
+    ]);
+    let r = reasoner(&server, Opts::default());
+    r.judge(&judge_request()).unwrap();
+    r.judge(&judge_request()).unwrap();
+    let reqs = server.requests();
+    assert_eq!(reqs[0].body["max_tokens"], 2048);
+    assert_eq!(reqs[1].body["max_completion_tokens"], 2048);
+    assert!(
+        reqs[2].body.get("max_tokens").is_none(),
+        "the switch sticks"
+    );
+}
