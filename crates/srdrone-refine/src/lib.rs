@@ -1,1 +1,9 @@
-//! srdrone-refine (under construction).
+//! srdrone-refine: the self-refinement loop (under construction).
+//!
+//! * [`experience`]: the experience base ([`ExperienceBase`]).
+
+#![deny(missing_docs)]
+
+pub mod experience;
+
+pub use experience::{ExperienceBase, ExperienceError};
