@@ -337,3 +337,51 @@ fn json_form() {
     let back: Vec<Diagnostic> = serde_json::from_value(j["diagnostics"].clone()).unwrap();
     assert_eq!(back, d);
 }
+
+#[test]
+fn script_syntax() {
+    let d = check(&tree(
+        r#"<Sequence><Script code="x := "/><ScriptCondition code="a == 'open"/><Land _skipIf="done ==="/><Script code="a := 1 b := 2"/><Script code="{from_blackboard}"/><Script code="a := 1; b := a * 2"/></Sequence>"#,
+    ));
+    let errs: Vec<_> = d
+        .iter()
+        .filter(|x| x.code == Code::ScriptSyntax && x.is_error())
+        .collect();
+    assert_eq!(errs.len(), 3, "{d:#?}");
+    assert_eq!(errs[0].attribute.as_deref(), Some("code"));
+    assert!(errs[0].pos.col > 1);
+    let warns: Vec<_> = d
+        .iter()
+        .filter(|x| x.code == Code::ScriptSyntax && !x.is_error())
+        .collect();
+    assert_eq!(warns.len(), 1, "{d:#?}");
+    assert_eq!(d.len(), 4, "{d:#?}");
+}
+
+#[test]
+fn real_builtin_manifest() {
+    let m = srdrone_bt::Factory::new().manifest();
+    let xml = r#"<root BTCPP_format="4" main_tree_to_execute="Main">
+      <BehaviorTree ID="Main">
+        <Sequence>
+          <Script code="count := 0"/>
+          <Repeat num_cycles="3"><Script code="count += 1"/></Repeat>
+          <Parallel success_count="1" failure_count="1"><Sleep msec="5"/><AlwaysSuccess/></Parallel>
+          <Timeout msec="100"><Delay delay_msec="10"><AlwaysSuccess/></Delay></Timeout>
+          <IfThenElse><ScriptCondition code="count == 3"/><AlwaysSuccess/><AlwaysFailure/></IfThenElse>
+          <Switch2 variable="{count}" case_1="1" case_2="3"><AlwaysFailure/><AlwaysSuccess/><AlwaysFailure/></Switch2>
+          <Precondition if="count > 1" else="FAILURE"><SetBlackboard value="42" output_key="answer"/></Precondition>
+          <SubTree ID="Sub" _autoremap="true"/>
+        </Sequence>
+      </BehaviorTree>
+      <BehaviorTree ID="Sub"><ForceSuccess><RetryUntilSuccessful num_attempts="2"><AlwaysFailure/></RetryUntilSuccessful></ForceSuccess></BehaviorTree>
+    </root>"#;
+    let doc = parse_str(xml).unwrap();
+    let d = validate(&doc, &m);
+    assert!(d.is_empty(), "{d:#?}");
+    // The tree the validator accepts also builds.
+    srdrone_bt::Factory::new().build(&doc, None).unwrap();
+    let bad = parse_str(&tree(r#"<Sequence><Sleep msec="-5"/><Repeat num_cycles="x"><AlwaysSuccess/></Repeat><Parallel success_count="1.5"><AlwaysSuccess/></Parallel></Sequence>"#)).unwrap();
+    let d = validate(&bad, &m);
+    assert_eq!(codes(&d), vec![Code::BadLiteral; 3], "{d:#?}");
+}

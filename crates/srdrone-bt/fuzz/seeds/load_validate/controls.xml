@@ -1,0 +1,1 @@
+<root BTCPP_format="4"><BehaviorTree ID="T"><IfThenElse><ScriptCondition code="a &lt; 3"/><Timeout msec="10"><Sleep msec="20"/></Timeout><Switch2 variable="{v}" case_1="1" case_2="2"><AlwaysSuccess/><AlwaysFailure/><AlwaysSuccess/></Switch2></IfThenElse></BehaviorTree></root>

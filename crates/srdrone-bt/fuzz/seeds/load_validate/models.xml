@@ -1,0 +1,1 @@
+<root BTCPP_format="4"><BehaviorTree ID="T"><Fly to="1;2;3"/></BehaviorTree><TreeNodesModel><Action ID="Fly"><input_port name="to" type="Position3D" format="x;y;z" range="-5;5">where</input_port></Action><SubTree ID="T"/></TreeNodesModel></root>

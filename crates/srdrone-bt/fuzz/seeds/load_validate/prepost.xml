@@ -1,0 +1,1 @@
+<root BTCPP_format="4"><BehaviorTree ID="T"><RetryUntilSuccessful num_attempts="5"><AlwaysFailure _onFailure="x += 1" _post="y += 1" _skipIf="z == 2"/></RetryUntilSuccessful></BehaviorTree></root>

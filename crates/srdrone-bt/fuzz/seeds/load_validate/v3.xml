@@ -1,0 +1,1 @@
+<root BTCPP_format="3"><BehaviorTree ID="A"><SequenceStar><Parallel success_threshold="1"><SubTreePlus ID="B" __autoremap="1"/><SubTree ID="B" k="v"/></Parallel></SequenceStar></BehaviorTree><BehaviorTree ID="B"><AlwaysSuccess/></BehaviorTree></root>

@@ -1,0 +1,1 @@
+<root BTCPP_format="4" main_tree_to_execute="Mission"><BehaviorTree ID="Mission"><Sequence><TakeOff takeoff_target="0;0;1.2"/><RetryUntilSuccessful num_attempts="3"><FlyToCoordinates coordinates="2;1;1.5"/></RetryUntilSuccessful><Land/></Sequence></BehaviorTree></root>
