@@ -1,0 +1,1269 @@
+//! The judge: explicit rules derived from the instruction, checked against
+//! the evidence an evaluator gives — and only that evidence.
+//!
+//! Evidence is read into [`Evidence`]: one [`EvStep`] per action with its
+//! node path, status, failure, end position, events (collision, no-fly-zone
+//! entry, frame crossing, …) and detections, each tied to the 1-based line
+//! of the evidence text it came from. The continuous evaluator's T_sem JSON
+//! (`steps`, `lines`) is read when given; otherwise the text is read line by
+//! line (T_sem lines, a final-state summary or a numeric table). A
+//! final-state input has one state and one observation, so the rules that
+//! need the whole flight cannot fire on it: the judge then says so and
+//! lowers its confidence, rather than inventing what it was not shown.
+
+use serde_json::Value;
+use srdrone_msg::geometry::Vec3;
+
+use crate::intent::{parse_instruction, MissionIntent, PathShape, PointRef, Step};
+use crate::knowledge::{f, has_any, normalise, numbers, SceneKnowledge};
+
+/// Which evaluator's evidence is being judged (mirrors the reasoners
+/// crate's `EvaluatorKind`).
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum EvidenceKind {
+    /// T_sem of the whole flight.
+    Continuous,
+    /// Last state and last observation only.
+    FinalState,
+    /// Filtered numeric states as a table.
+    RawStream,
+}
+
+/// One event inside a step.
+#[derive(Debug, Clone, PartialEq)]
+pub struct EvEvent {
+    /// `collision`, `nfz_enter`, `frame_crossing`, `geofence`, `passed_over`,
+    /// `passed_around`, `blur`, …
+    pub kind: String,
+    /// The words.
+    pub text: String,
+}
+
+/// One action as the evidence shows it.
+#[derive(Debug, Clone, PartialEq, Default)]
+pub struct EvStep {
+    /// 1-based line of the evidence text.
+    pub line: usize,
+    /// Node path, when given.
+    pub path: Option<String>,
+    /// Node ID, when given.
+    pub node_id: Option<String>,
+    /// `Some(true)` success, `Some(false)` failure/halt, `None` unknown.
+    pub ok: Option<bool>,
+    /// Failure code/reason text.
+    pub failure: Option<String>,
+    /// Position at the end of the step.
+    pub pos: Option<Vec3>,
+    /// Events.
+    pub events: Vec<EvEvent>,
+    /// Detections: class and estimated position.
+    pub detections: Vec<(String, Option<Vec3>)>,
+    /// The line's text.
+    pub text: String,
+}
+
+/// Everything the judge reads.
+#[derive(Debug, Clone, PartialEq, Default)]
+pub struct Evidence {
+    /// Steps in order.
+    pub steps: Vec<EvStep>,
+}
+
+impl Evidence {
+    /// Reads evidence: JSON first (T_sem form), else text.
+    pub fn read(text: &str, json: Option<&Value>) -> Evidence {
+        if let Some(j) = json {
+            let e = Self::from_tsem_json(j, text);
+            if !e.steps.is_empty() {
+                return e;
+            }
+        }
+        Self::from_text(text)
+    }
+
+    /// The T_sem JSON form (`steps` with `path`, `node_id`, `status`,
+    /// `failure`, `motion.to`, `events`, `detections`; `lines` with `n`, `path`).
+    pub fn from_tsem_json(j: &Value, text: &str) -> Evidence {
+        let text_lines: Vec<&str> = text.lines().collect();
+        let line_of_n = |n: u64| -> usize {
+            let pfx = format!("{n}.");
+            text_lines
+                .iter()
+                .position(|l| l.trim_start().starts_with(&pfx))
+                .map(|i| i + 1)
+                .unwrap_or(0)
+        };
+        let lines = j
+            .get("lines")
+            .and_then(Value::as_array)
+            .cloned()
+            .unwrap_or_default();
+        let mut out = Evidence::default();
+        for s in j
+            .get("steps")
+            .and_then(Value::as_array)
+            .into_iter()
+            .flatten()
+        {
+            let path = s.get("path").and_then(Value::as_str).map(str::to_string);
+            let (line, ltext) = lines
+                .iter()
+                .find(|l| {
+                    l.get("path").and_then(Value::as_str) == path.as_deref() && path.is_some()
+                })
+                .map(|l| {
+                    let n = l.get("n").and_then(Value::as_u64).unwrap_or(0);
+                    (
+                        line_of_n(n),
+                        l.get("text")
+                            .and_then(Value::as_str)
+                            .unwrap_or("")
+                            .to_string(),
+                    )
+                })
+                .unwrap_or((0, String::new()));
+            let status = s.get("status").and_then(Value::as_str);
+            let mut st = EvStep {
+                line,
+                path,
+                node_id: s.get("node_id").and_then(Value::as_str).map(str::to_string),
+                ok: status.map(|x| x == "success"),
+                failure: s
+                    .get("failure")
+                    .and_then(|v| {
+                        v.as_str()
+                            .map(str::to_string)
+                            .or_else(|| Some(v.to_string()))
+                    })
+                    .filter(|x| x != "null"),
+                pos: s.get("motion").and_then(|m| m.get("to")).and_then(vec3),
+                text: ltext,
+                ..EvStep::default()
+            };
+            for e in s
+                .get("events")
+                .and_then(Value::as_array)
+                .into_iter()
+                .flatten()
+            {
+                st.events.push(EvEvent {
+                    kind: e
+                        .get("kind")
+                        .and_then(Value::as_str)
+                        .unwrap_or("")
+                        .to_string(),
+                    text: e
+                        .get("text")
+                        .and_then(Value::as_str)
+                        .unwrap_or("")
+                        .to_string(),
+                });
+            }
+            for r in s
+                .get("relations")
+                .and_then(Value::as_array)
+                .into_iter()
+                .flatten()
+            {
+                for fact in r
+                    .get("safety")
+                    .and_then(Value::as_array)
+                    .into_iter()
+                    .flatten()
+                {
+                    let kind = fact.get("fact").and_then(Value::as_str).unwrap_or("");
+                    let obj = r.get("class").and_then(Value::as_str).unwrap_or("");
+                    let k = match kind {
+                        "passed_over" => "passed_over",
+                        "passed_around" => "passed_around",
+                        "inside_zone" => "nfz_enter",
+                        _ => continue,
+                    };
+                    st.events.push(EvEvent {
+                        kind: k.into(),
+                        text: format!("{kind} {obj}"),
+                    });
+                }
+            }
+            for d in s
+                .get("detections")
+                .and_then(Value::as_array)
+                .into_iter()
+                .flatten()
+            {
+                if let Some(t) = d.as_str() {
+                    st.detections.push(detection_from_words(t));
+                } else if let Some(c) = d
+                    .get("class_name")
+                    .or_else(|| d.get("class"))
+                    .and_then(Value::as_str)
+                {
+                    st.detections
+                        .push((c.to_string(), d.get("position").and_then(vec3)));
+                }
+            }
+            for e in st.events.clone() {
+                if e.kind == "sighting" {
+                    let d = detection_from_words(&e.text);
+                    if !d.0.is_empty()
+                        && !st.detections.iter().any(|x| x.0 == d.0)
+                        && st.ok == Some(true)
+                        && is_detector(st.node_id.as_deref())
+                    {
+                        st.detections.push(d);
+                    }
+                }
+            }
+            out.steps.push(st);
+        }
+        out
+    }
+
+    /// Reads any text form line by line.
+    pub fn from_text(text: &str) -> Evidence {
+        let mut out = Evidence::default();
+        for (i, raw) in text.lines().enumerate() {
+            let l = normalise(raw);
+            if l.trim().is_empty() {
+                continue;
+            }
+            let mut st = EvStep {
+                line: i + 1,
+                text: raw.trim().to_string(),
+                ..EvStep::default()
+            };
+            st.path = raw
+                .split(|c: char| c.is_whitespace() || c == '(' || c == ')' || c == ',')
+                .find(|w| w.starts_with("MainTree/") || (w.contains('/') && w.contains('[')))
+                .map(|w| w.trim_end_matches([':', '.', ';']).to_string());
+            st.node_id = node_id_in(raw);
+            st.pos = last_nwu(&l).or_else(|| table_pos(&l));
+            if has_any(
+                &l,
+                &[
+                    "failure",
+                    "failed",
+                    "fail:",
+                    "halted",
+                    "timed out",
+                    "timeout",
+                ],
+            ) {
+                st.ok = Some(false);
+                st.failure = Some(raw.trim().to_string());
+            } else if has_any(
+                &l,
+                &["success", "finished", "completed", "succeeded", "during ["],
+            ) {
+                st.ok = Some(true);
+            }
+            for (kind, words) in [
+                (
+                    "collision",
+                    &["collid", "collision", "crash", "hit the", "contact with"][..],
+                ),
+                (
+                    "nfz_enter",
+                    &[
+                        "entered no-fly",
+                        "enters no-fly",
+                        "inside no-fly",
+                        "entered the no-fly",
+                        "inside the no-fly",
+                        "nfz entry",
+                        "nfz_enter",
+                        "into no-fly zone",
+                        "violat",
+                    ][..],
+                ),
+                (
+                    "frame_crossing",
+                    &[
+                        "travers",
+                        "crossed the frame",
+                        "through the opening",
+                        "crossing the frame",
+                        "frame_crossing",
+                        "crossed frame",
+                    ][..],
+                ),
+                (
+                    "geofence",
+                    &["geofence", "left the room", "out of bounds"][..],
+                ),
+                (
+                    "passed_over",
+                    &[
+                        "passed over",
+                        "passing over",
+                        "over the cylinder",
+                        "over the box",
+                    ][..],
+                ),
+                (
+                    "passed_around",
+                    &[
+                        "passed around",
+                        "went around",
+                        "around the box",
+                        "around the cylinder",
+                        "around the obstacle",
+                    ][..],
+                ),
+                ("blur", &["blur"][..]),
+                ("landed", &["touchdown", "touched down", "landed"][..]),
+            ] {
+                if has_any(&l, words)
+                    && !(kind == "nfz_enter"
+                        && has_any(
+                            &l,
+                            &[
+                                "without entering",
+                                "not enter",
+                                "outside",
+                                "near no-fly",
+                                "clearance to",
+                            ],
+                        ))
+                {
+                    st.events.push(EvEvent {
+                        kind: kind.into(),
+                        text: raw.trim().to_string(),
+                    });
+                }
+            }
+            if has_any(
+                &l,
+                &[
+                    "detected",
+                    "detection",
+                    "sighted",
+                    "observed",
+                    "saw ",
+                    "sees ",
+                    "observation",
+                ],
+            ) && !has_any(
+                &l,
+                &[
+                    "no detection",
+                    "nothing detected",
+                    "not detected",
+                    "no object",
+                ],
+            ) {
+                let d = detection_from_words(&l);
+                if !d.0.is_empty() {
+                    st.detections.push(d);
+                }
+            }
+            out.steps.push(st);
+        }
+        out
+    }
+
+    /// Positions in order.
+    fn positions(&self) -> impl Iterator<Item = (usize, Vec3, &EvStep)> + '_ {
+        self.steps
+            .iter()
+            .filter_map(|s| s.pos.map(|p| (s.line, p, s)))
+    }
+}
+
+fn is_detector(id: Option<&str>) -> bool {
+    id.is_some_and(|i| i.contains("Detect") || i.contains("Find"))
+}
+
+fn vec3(v: &Value) -> Option<Vec3> {
+    Some(Vec3::new(
+        v.get("x")?.as_f64()?,
+        v.get("y")?.as_f64()?,
+        v.get("z")?.as_f64()?,
+    ))
+}
+
+const CLASSES: [(&str, &[&str]); 6] = [
+    ("frame", &["frame", "gate"]),
+    (
+        "landing_mark",
+        &["landing_mark", "landing mark", "landing pad", "mark", "pad"],
+    ),
+    ("balloon", &["balloon"]),
+    ("cylinder", &["cylinder"]),
+    ("box", &["box"]),
+    ("ball", &["ball "]),
+];
+
+fn detection_from_words(t: &str) -> (String, Option<Vec3>) {
+    let l = normalise(t);
+    let class = CLASSES
+        .iter()
+        .find(|(_, w)| has_any(&l, w))
+        .map(|(c, _)| c.to_string())
+        .unwrap_or_default();
+    // The position written right after the class, else the first NWU(...).
+    let pos = CLASSES
+        .iter()
+        .find(|(c, _)| *c == class)
+        .and_then(|(_, words)| words.iter().find_map(|w| l.find(w)))
+        .and_then(|i| first_nwu(&l[i..]))
+        .or_else(|| first_nwu(&l));
+    (class, pos)
+}
+
+fn node_id_in(raw: &str) -> Option<String> {
+    const IDS: [&str; 20] = [
+        "TakeOff",
+        "Land",
+        "FlyToCoordinates",
+        "MoveForward",
+        "MoveBack",
+        "MoveLeft",
+        "MoveRight",
+        "MoveUp",
+        "MoveDown",
+        "TurnLeft",
+        "TurnRight",
+        "SetYawAngle",
+        "ForwardDetectFrame",
+        "ForwardDetectBalloon",
+        "ForwardDetect2D",
+        "DownDetect2D",
+        "HLand",
+        "SendVelocity",
+        "Sleep",
+        "FindFrame",
+    ];
+    // Longest match first (Land vs HLand).
+    let mut best: Option<(usize, &str)> = None;
+    for id in IDS {
+        if let Some(i) = raw.find(id) {
+            let before_ok = i == 0 || !raw.as_bytes()[i - 1].is_ascii_alphanumeric();
+            if before_ok && best.is_none_or(|(bi, bid)| i < bi || (i == bi && id.len() > bid.len()))
+            {
+                best = Some((i, id));
+            }
+        }
+    }
+    best.map(|(_, id)| id.to_string())
+}
+
+fn parse_nwu_at(s: &str, i: usize) -> Option<Vec3> {
+    let rest = &s[i..];
+    let open = rest.find('(')?;
+    let close = rest[open..].find(')')? + open;
+    let nums: Vec<f64> = rest[open + 1..close]
+        .split([',', ';'])
+        .filter_map(|p| p.trim().parse::<f64>().ok())
+        .collect();
+    (nums.len() >= 3).then(|| Vec3::new(nums[0], nums[1], nums[2]))
+}
+
+fn first_nwu(s: &str) -> Option<Vec3> {
+    s.find("nwu(").and_then(|i| parse_nwu_at(s, i))
+}
+
+/// The last `NWU(x, y, z)` of a line (where the step ended).
+fn last_nwu(s: &str) -> Option<Vec3> {
+    // "to NWU(...)" is the end position; otherwise the last one.
+    if let Some(i) = s.rfind("to nwu(") {
+        return parse_nwu_at(s, i);
+    }
+    s.rfind("nwu(").and_then(|i| parse_nwu_at(s, i))
+}
+
+/// A table row: `… x y z yaw …` — the first 3 of at least 4 numbers after
+/// a node name.
+fn table_pos(s: &str) -> Option<Vec3> {
+    if !(s.contains('|') || s.contains('\t') || s.split_whitespace().count() >= 5) {
+        return None;
+    }
+    let nums: Vec<f64> = numbers(s).into_iter().map(|(_, v)| v).collect();
+    // Rows start with an index and a time or two; take the last four as x y z yaw.
+    (nums.len() >= 5).then(|| {
+        let n = nums.len();
+        Vec3::new(nums[n - 4], nums[n - 3], nums[n - 2])
+    })
+}
+
+/// A judgment before it is wrapped into the reasoners crate's `Verdict`.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Judgment {
+    /// Mission succeeded.
+    pub success: bool,
+    /// Why, naming the evidence line.
+    pub explanation: String,
+    /// First wrong node path.
+    pub failing_node: Option<String>,
+    /// Layer guess: `action`, `logic` or `mission`.
+    pub layer: Option<&'static str>,
+    /// Confidence in [0, 1].
+    pub confidence: f64,
+    /// 1-based evidence line.
+    pub evidence_line: Option<usize>,
+    /// Stable cause code (`collision`, `nfz_entry`, `not_detected`,
+    /// `target_missed`, `no_crossing`, `blur`, `wrong_altitude`, …) for the
+    /// reflector.
+    pub cause: Option<String>,
+}
+
+impl Judgment {
+    fn ok(expl: String, line: Option<usize>, confidence: f64) -> Self {
+        Judgment {
+            success: true,
+            explanation: expl,
+            failing_node: None,
+            layer: None,
+            confidence,
+            evidence_line: line,
+            cause: None,
+        }
+    }
+    fn fail(
+        cause: &str,
+        expl: String,
+        step: Option<&EvStep>,
+        layer: &'static str,
+        confidence: f64,
+    ) -> Self {
+        Judgment {
+            success: false,
+            explanation: expl,
+            failing_node: step.and_then(|s| s.path.clone()),
+            layer: Some(layer),
+            confidence,
+            evidence_line: step.map(|s| s.line).filter(|l| *l > 0),
+            cause: Some(cause.to_string()),
+        }
+    }
+}
+
+fn cite(s: &EvStep) -> String {
+    if s.line > 0 {
+        format!("line {} (\"{}\")", s.line, clip(&s.text))
+    } else {
+        format!("step {}", s.path.as_deref().unwrap_or("?"))
+    }
+}
+
+fn clip(s: &str) -> String {
+    let t: String = s.chars().take(140).collect();
+    if t.len() < s.len() {
+        format!("{t}…")
+    } else {
+        t
+    }
+}
+
+/// Judges one flight.
+pub fn judge(
+    kind: EvidenceKind,
+    instruction: &str,
+    briefing: &str,
+    tree_xml: &str,
+    ev: &Evidence,
+) -> Judgment {
+    let k = SceneKnowledge::from_briefing_text(briefing);
+    let intent = parse_instruction(instruction).ok();
+    let whole_flight = kind != EvidenceKind::FinalState;
+    let conf = if whole_flight { 0.9 } else { 0.45 };
+
+    // 1. Safety events, whatever the mission.
+    for s in &ev.steps {
+        if let Some(e) = s.events.iter().find(|e| e.kind == "collision") {
+            let frame =
+                normalise(&e.text).contains("frame") || normalise(&s.text).contains("frame");
+            return Judgment::fail(
+                if frame {
+                    "frame_collision"
+                } else {
+                    "collision"
+                },
+                format!("The drone collided at {}: {}", cite(s), clip(&e.text)),
+                Some(s),
+                "action",
+                conf,
+            );
+        }
+        if let Some(e) = s.events.iter().find(|e| e.kind == "geofence") {
+            return Judgment::fail(
+                "geofence",
+                format!(
+                    "The flight left the allowed volume at {}: {}",
+                    cite(s),
+                    clip(&e.text)
+                ),
+                Some(s),
+                "action",
+                conf,
+            );
+        }
+    }
+    let Some(intent) = intent else {
+        // Without a readable mission only the node results can be judged.
+        return match ev.steps.iter().find(|s| s.ok == Some(false)) {
+            Some(s) => Judgment::fail(
+                "node_failed",
+                format!("A node failed at {}", cite(s)),
+                Some(s),
+                "action",
+                0.4,
+            ),
+            None => Judgment::ok(
+                "No failure is visible, but the instruction could not be read into rules".into(),
+                None,
+                0.3,
+            ),
+        };
+    };
+    if intent.avoid_no_fly_zones {
+        if let Some(s) = ev
+            .steps
+            .iter()
+            .find(|s| s.events.iter().any(|e| e.kind == "nfz_enter"))
+        {
+            let detour = tree_xml.contains("Detour corner")
+                || tree_xml.matches("FlyToCoordinates").count() > 2;
+            return Judgment::fail(
+                "nfz_entry",
+                format!("The drone entered a no-fly zone at {}", cite(s)),
+                Some(s),
+                if detour { "action" } else { "mission" },
+                conf,
+            );
+        }
+    }
+    // 2. Blurred detections explain a failed search.
+    let blurred = ev
+        .steps
+        .iter()
+        .find(|s| s.events.iter().any(|e| e.kind == "blur") || normalise(&s.text).contains("blur"));
+
+    // 3. Mission rules, step by step of the intent.
+    let mut last_line = None;
+    for (i, step) in intent.steps.iter().enumerate() {
+        let r = check_step(step, &intent, i, &k, ev, whole_flight, conf, blurred);
+        match r {
+            Ok(line) => last_line = line.or(last_line),
+            Err(j) => return j,
+        }
+    }
+    // 4. Any node that failed outright while the mission checks held.
+    let failed_motion = ev.steps.iter().find(|s| {
+        s.ok == Some(false)
+            && !is_detector(s.node_id.as_deref())
+            && s.node_id.as_deref().is_some_and(|id| {
+                id.starts_with("Move") || id.starts_with("Fly") || id == "TakeOff" || id == "Land"
+            })
+    });
+    if let Some(s) = failed_motion {
+        if whole_flight {
+            return Judgment::fail(
+                "node_failed",
+                format!(
+                    "{} failed at {}",
+                    s.node_id.as_deref().unwrap_or("A node"),
+                    cite(s)
+                ),
+                Some(s),
+                "action",
+                0.7,
+            );
+        }
+    }
+    let what = describe(&intent);
+    Judgment::ok(
+        format!(
+            "Every rule of the mission ({what}) holds in the evidence{}{}",
+            match last_line {
+                Some(l) => format!("; the decisive evidence is line {l}"),
+                None => String::new(),
+            },
+            if whole_flight {
+                ""
+            } else {
+                " (final state only: the path itself was not shown)"
+            }
+        ),
+        last_line,
+        if whole_flight { 0.85 } else { 0.4 },
+    )
+}
+
+fn describe(intent: &MissionIntent) -> String {
+    let v: Vec<String> = intent
+        .steps
+        .iter()
+        .map(|s| match s {
+            Step::TakeOff { .. } => "take off".into(),
+            Step::Land => "land".into(),
+            Step::Move { dir, .. } => format!("move {}", dir.word()),
+            Step::Turn { .. } => "turn".into(),
+            Step::FlyTo { .. } => "reach the point".into(),
+            Step::Shape { .. } => "fly the shape".into(),
+            Step::Search { class, .. } => format!("find the {}", class.replace('_', " ")),
+            Step::CrossFrame => "cross the frame".into(),
+            Step::FlyOver { .. } => "fly over the obstacle".into(),
+            Step::GoAround { .. } => "go around the obstacle".into(),
+            Step::LandOn { .. } => "land on the mark".into(),
+            Step::Hover { .. } => "hover".into(),
+        })
+        .collect();
+    let mut s = v.join(", ");
+    if intent.avoid_no_fly_zones {
+        s.push_str(", never inside a no-fly zone");
+    }
+    s
+}
+
+fn resolve(p: &PointRef, k: &SceneKnowledge) -> Option<Vec3> {
+    match p {
+        PointRef::At(v) => Some(*v),
+        PointRef::Start => Some(k.start.position),
+        PointRef::Named(n) => k.point(n),
+    }
+}
+
+fn closest(ev: &Evidence, target: Vec3) -> Option<(f64, &EvStep)> {
+    ev.positions()
+        .map(|(_, p, s)| (p.dist_xy(target), s))
+        .min_by(|a, b| a.0.total_cmp(&b.0))
+}
+
+fn last_step(ev: &Evidence) -> Option<&EvStep> {
+    ev.steps
+        .iter()
+        .rev()
+        .find(|s| s.path.is_some() || s.pos.is_some())
+        .or(ev.steps.last())
+}
+
+/// Checks one step of the intent; `Ok(line)` with the evidence line that
+/// shows it, or the failing judgment.
+#[allow(clippy::too_many_arguments)]
+fn check_step(
+    step: &Step,
+    intent: &MissionIntent,
+    index: usize,
+    k: &SceneKnowledge,
+    ev: &Evidence,
+    whole: bool,
+    conf: f64,
+    blurred: Option<&EvStep>,
+) -> Result<Option<usize>, Judgment> {
+    let tol = 0.3;
+    match step {
+        Step::FlyTo { point }
+        | Step::Move {
+            to: Some(point), ..
+        } => {
+            let Some(target) = resolve(point, k) else {
+                return Ok(None);
+            };
+            match closest(ev, target) {
+                Some((d, s)) if d <= tol => Ok(Some(s.line)),
+                Some((d, s)) => Err(Judgment::fail(
+                    "target_missed",
+                    format!("The drone never came within {} m of the target ({}, {}); closest {} m at {}", f(tol), f(target.x), f(target.y), f(d), cite(s)),
+                    Some(s),
+                    "action",
+                    conf,
+                )),
+                None => Err(Judgment::fail("no_evidence", "The evidence shows no position".into(), None, "action", 0.3)),
+            }
+        }
+        Step::Shape {
+            shape,
+            center,
+            clockwise,
+        } => {
+            let Some(c) = center.as_ref().and_then(|p| resolve(p, k)) else {
+                return Ok(None);
+            };
+            if !whole {
+                return Ok(None);
+            }
+            let corners: Vec<Vec3> = match shape {
+                PathShape::Square { side } => rect_pts(c, *side, *side),
+                PathShape::Rectangle { length, width } => rect_pts(c, *length, *width),
+                _ => return Ok(None),
+            };
+            let _ = clockwise;
+            // Every corner visited (order checked by first visit, cyclic, either way).
+            let mut first_visit = Vec::new();
+            for (ci, q) in corners.iter().enumerate() {
+                match ev.positions().find(|(_, p, _)| p.dist_xy(*q) <= tol) {
+                    Some((line, _, _)) => first_visit.push((line, ci)),
+                    None => {
+                        let (d, s) = closest(ev, *q)
+                            .map(|(d, s)| (d, Some(s)))
+                            .unwrap_or((f64::INFINITY, None));
+                        return Err(Judgment::fail(
+                            "corner_missed",
+                            format!(
+                                "Corner ({}, {}) of the shape was never visited (closest {} m{})",
+                                f(q.x),
+                                f(q.y),
+                                f(d),
+                                s.map(|s| format!(" at {}", cite(s))).unwrap_or_default()
+                            ),
+                            s,
+                            "action",
+                            conf,
+                        ));
+                    }
+                }
+            }
+            first_visit.sort();
+            let order: Vec<usize> = first_visit.iter().map(|x| x.1).collect();
+            let n = order.len();
+            let cyc = |step: isize| {
+                (1..n).all(|i| {
+                    (order[i] as isize - order[i - 1] as isize).rem_euclid(n as isize)
+                        == step.rem_euclid(n as isize)
+                })
+            };
+            if !(cyc(1) || cyc(-1)) {
+                let s = ev.steps.iter().find(|s| s.line == first_visit[1].0);
+                return Err(Judgment::fail(
+                    "wrong_order",
+                    "The corners were visited out of cyclic order".into(),
+                    s,
+                    "logic",
+                    conf,
+                ));
+            }
+            Ok(first_visit.last().map(|x| x.0))
+        }
+        Step::Move { .. } | Step::Turn { .. } | Step::TakeOff { .. } | Step::Hover { .. } => {
+            Ok(None)
+        }
+        Step::Land => {
+            let l = last_step(ev);
+            match l {
+                Some(s) if s.ok == Some(false) && s.node_id.as_deref() == Some("Land") => {
+                    Err(Judgment::fail(
+                        "land_failed",
+                        format!("Land failed at {}", cite(s)),
+                        Some(s),
+                        "action",
+                        conf,
+                    ))
+                }
+                _ => Ok(None),
+            }
+        }
+        Step::Search { class, .. } => {
+            let found = ev
+                .steps
+                .iter()
+                .find(|s| s.ok != Some(false) && s.detections.iter().any(|d| d.0 == *class));
+            match found {
+                Some(s) => Ok(Some(s.line)),
+                None => {
+                    let what = class.replace('_', " ");
+                    let last_det = ev
+                        .steps
+                        .iter()
+                        .rev()
+                        .find(|s| is_detector(s.node_id.as_deref()));
+                    if !whole && last_det.is_none() {
+                        return Err(Judgment::fail(
+                            "not_detected",
+                            format!("The last observation shows no {what}"),
+                            last_step(ev),
+                            "logic",
+                            conf,
+                        ));
+                    }
+                    if let Some(b) = blurred {
+                        return Err(Judgment::fail("blur", format!("No {what} was detected; the camera image was blurred at {} (detection right after a fast turn)", cite(b)), Some(b), "action", conf));
+                    }
+                    Err(Judgment::fail(
+                        "not_detected",
+                        format!(
+                            "No {what} was ever detected{}",
+                            last_det
+                                .map(|s| format!("; the last detector attempt is {}", cite(s)))
+                                .unwrap_or_else(|| " and no detector ran".into())
+                        ),
+                        last_det,
+                        "logic",
+                        conf,
+                    ))
+                }
+            }
+        }
+        Step::CrossFrame => {
+            let crossing = ev
+                .steps
+                .iter()
+                .find(|s| s.events.iter().any(|e| e.kind == "frame_crossing"));
+            match crossing {
+                Some(s) => Ok(Some(s.line)),
+                None if !whole => Ok(None),
+                None => {
+                    // Was the frame found at all?
+                    let found = ev
+                        .steps
+                        .iter()
+                        .any(|s| s.detections.iter().any(|d| d.0 == "frame"));
+                    let searched = intent.steps[..index]
+                        .iter()
+                        .any(|s| matches!(s, Step::Search { .. }));
+                    if !found {
+                        let det = ev
+                            .steps
+                            .iter()
+                            .rev()
+                            .find(|s| is_detector(s.node_id.as_deref()));
+                        return Err(Judgment::fail(
+                            if blurred.is_some() {
+                                "blur"
+                            } else {
+                                "not_detected"
+                            },
+                            format!(
+                                "The frame was never detected, so it could not be crossed{}",
+                                det.map(|s| format!("; last attempt {}", cite(s)))
+                                    .unwrap_or_default()
+                            ),
+                            det,
+                            if searched { "logic" } else { "action" },
+                            conf,
+                        ));
+                    }
+                    let after = ev.steps.iter().rev().find(|s| {
+                        s.node_id
+                            .as_deref()
+                            .is_some_and(|i| i.starts_with("Move") || i.starts_with("Fly"))
+                    });
+                    Err(Judgment::fail("no_crossing", format!("The frame was detected but the drone never passed through its opening; the last motion is {}", after.map(cite).unwrap_or_default()), after, "action", conf))
+                }
+            }
+        }
+        Step::FlyOver { class } => {
+            let over = ev
+                .steps
+                .iter()
+                .find(|s| s.events.iter().any(|e| e.kind == "passed_over"));
+            if let Some(s) = over {
+                return Ok(Some(s.line));
+            }
+            let obstacle = k.objects.iter().find(|o| {
+                class.as_deref().is_none_or(|c| o.shape.class_name() == c)
+                    && matches!(o.shape.class_name(), "cylinder" | "box")
+            });
+            let Some(o) = obstacle else { return Ok(None) };
+            let c = o.shape.center();
+            let want = intent.altitude;
+            match closest(ev, c) {
+                Some((d, s)) if d <= 0.35 => {
+                    let z = s.pos.map(|p| p.z).unwrap_or(0.0);
+                    if let Some(w) = want {
+                        if (z - w).abs() > 0.3 {
+                            return Err(Judgment::fail(
+                                "wrong_altitude",
+                                format!(
+                                    "Passed over the {} at {} m instead of {} m ({})",
+                                    o.shape.class_name(),
+                                    f(z),
+                                    f(w),
+                                    cite(s)
+                                ),
+                                Some(s),
+                                "action",
+                                conf,
+                            ));
+                        }
+                    }
+                    Ok(Some(s.line))
+                }
+                Some((d, s)) if whole => Err(Judgment::fail(
+                    "not_over",
+                    format!(
+                        "The drone never passed over the {} (closest {} m horizontally at {})",
+                        o.shape.class_name(),
+                        f(d),
+                        cite(s)
+                    ),
+                    Some(s),
+                    "action",
+                    conf,
+                )),
+                _ => Ok(None),
+            }
+        }
+        Step::GoAround { class } => {
+            if let Some(s) = ev
+                .steps
+                .iter()
+                .find(|s| s.events.iter().any(|e| e.kind == "passed_around"))
+            {
+                return Ok(Some(s.line));
+            }
+            let obstacle = k.objects.iter().find(|o| {
+                class.as_deref().is_none_or(|c| o.shape.class_name() == c)
+                    && matches!(o.shape.class_name(), "cylinder" | "box")
+            });
+            let Some(o) = obstacle else { return Ok(None) };
+            let c = o.shape.center();
+            let start = k.start.position;
+            let d = Vec3::new(c.x - start.x, c.y - start.y, 0.0);
+            let u = d.scale(1.0 / d.norm_xy().max(1e-6));
+            let ext = match &o.shape {
+                srdrone_msg::scene::Shape::Box { size, .. } => 0.5 * size.x.hypot(size.y),
+                srdrone_msg::scene::Shape::Cylinder { radius, .. } => *radius,
+                _ => 0.5,
+            };
+            let past = ev.positions().find(|(_, p, _)| (*p - c).dot(u) > ext + 0.2);
+            match past {
+                Some((line, _, _)) => Ok(Some(line)),
+                None => {
+                    let s = last_step(ev);
+                    Err(Judgment::fail(
+                        "not_past",
+                        format!(
+                            "The drone never got past the {}{}",
+                            o.shape.class_name(),
+                            s.map(|s| format!("; it ended at {}", cite(s)))
+                                .unwrap_or_default()
+                        ),
+                        s,
+                        "action",
+                        conf,
+                    ))
+                }
+            }
+        }
+        Step::LandOn { class } => {
+            let what = class.replace('_', " ");
+            let det: Vec<&EvStep> = ev
+                .steps
+                .iter()
+                .filter(|s| s.detections.iter().any(|d| d.0 == *class))
+                .collect();
+            let mark = det.iter().rev().find_map(|s| {
+                s.detections
+                    .iter()
+                    .find(|d| d.0 == *class)
+                    .and_then(|d| d.1)
+            });
+            let last = last_step(ev);
+            let Some(m) = mark else {
+                if let Some(b) = blurred {
+                    return Err(Judgment::fail(
+                        "blur",
+                        format!(
+                            "The {what} was never detected; blurred image at {}",
+                            cite(b)
+                        ),
+                        Some(b),
+                        "action",
+                        conf,
+                    ));
+                }
+                let det_node = ev
+                    .steps
+                    .iter()
+                    .rev()
+                    .find(|s| is_detector(s.node_id.as_deref()));
+                return Err(Judgment::fail(
+                    "not_detected",
+                    format!(
+                        "The {what} was never detected, so the landing could not be aimed{}",
+                        det_node
+                            .map(|s| format!(" (last attempt {})", cite(s)))
+                            .unwrap_or_default()
+                    ),
+                    det_node,
+                    "logic",
+                    conf,
+                ));
+            };
+            let land = ev.steps.iter().rev().find(|s| {
+                s.node_id
+                    .as_deref()
+                    .is_some_and(|i| i == "Land" || i == "HLand")
+                    || s.events.iter().any(|e| e.kind == "landed")
+            });
+            match land.and_then(|s| s.pos.map(|p| (s, p))) {
+                Some((s, p)) if p.dist_xy(m) <= tol && s.ok != Some(false) => Ok(Some(s.line)),
+                Some((s, p)) => Err(Judgment::fail(
+                    "landing_off",
+                    format!(
+                        "Landed {} m from the detected {what} at ({}, {}) ({})",
+                        f(p.dist_xy(m)),
+                        f(m.x),
+                        f(m.y),
+                        cite(s)
+                    ),
+                    Some(s),
+                    "action",
+                    conf,
+                )),
+                None => Err(Judgment::fail(
+                    "no_landing",
+                    format!("The drone never landed on the {what}"),
+                    last,
+                    "logic",
+                    conf,
+                )),
+            }
+        }
+    }
+}
+
+fn rect_pts(c: Vec3, l: f64, w: f64) -> Vec<Vec3> {
+    let (a, b) = (l / 2.0, w / 2.0);
+    vec![
+        Vec3::new(c.x - a, c.y - b, 0.0),
+        Vec3::new(c.x + a, c.y - b, 0.0),
+        Vec3::new(c.x + a, c.y + b, 0.0),
+        Vec3::new(c.x - a, c.y + b, 0.0),
+    ]
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    const BRIEF: &str =
+        "The target point is at (4, 1). A no-fly zone covers x from 1 to 2 m and y from 0 to 3 m.";
+
+    #[test]
+    fn nfz_entry_is_a_failure_naming_the_line_and_node() {
+        let ev = "0. Initial state: landed at NWU(0.00, 0.00, 0.00).\n\
+                  1. During [t0, t1]: The drone TakeOff (MainTree/Sequence[0]/TakeOff[0]) up 1.50 m to NWU(0.00, 0.00, 1.50).\n\
+                  2. During [t1, t2]: The drone FlyToCoordinates (MainTree/Sequence[0]/FlyToCoordinates[1]) forward 4.12 m to NWU(4.00, 1.00, 1.50) and entered no-fly zone nfz-1 at NWU(1.00, 0.25, 1.50).\n";
+        let e = Evidence::from_text(ev);
+        let j = judge(
+            EvidenceKind::Continuous,
+            "Avoid No-Fly zones and proceed to the target point",
+            BRIEF,
+            "<root/>",
+            &e,
+        );
+        assert!(!j.success);
+        assert_eq!(j.cause.as_deref(), Some("nfz_entry"));
+        assert_eq!(j.evidence_line, Some(3));
+        assert_eq!(
+            j.failing_node.as_deref(),
+            Some("MainTree/Sequence[0]/FlyToCoordinates[1]")
+        );
+        assert_eq!(j.layer, Some("mission"));
+        assert!(j.explanation.contains("line 3"));
+    }
+
+    #[test]
+    fn reaching_the_target_cleanly_succeeds_and_missing_it_fails() {
+        let ok = "1. During [t0, t1]: The drone FlyToCoordinates (MainTree/Sequence[0]/FlyToCoordinates[1]) to NWU(0.79, -0.50, 1.50), near no-fly zone nfz-1 (clearance 0.45 m).\n\
+                  2. During [t1, t2]: The drone FlyToCoordinates (MainTree/Sequence[0]/FlyToCoordinates[2]) to NWU(4.02, 0.98, 1.50).\n";
+        let j = judge(
+            EvidenceKind::Continuous,
+            "Avoid No-Fly zones and proceed to the target point",
+            BRIEF,
+            "",
+            &Evidence::from_text(ok),
+        );
+        assert!(j.success, "{j:?}");
+        let short = "1. During [t0, t1]: The drone FlyToCoordinates (MainTree/Sequence[0]/FlyToCoordinates[1]) to NWU(3.40, 1.00, 1.50).\n";
+        let j = judge(
+            EvidenceKind::Continuous,
+            "Avoid No-Fly zones and proceed to the target point",
+            BRIEF,
+            "",
+            &Evidence::from_text(short),
+        );
+        assert!(!j.success);
+        assert_eq!(j.cause.as_deref(), Some("target_missed"));
+    }
+
+    #[test]
+    fn search_rules() {
+        let found = "3. During [t2, t3]: The drone ForwardDetectBalloon (MainTree/Sequence[0]/Fallback[1]/ForwardDetectBalloon[0]) detected balloon at NWU(-2.05, 2.96, 1.02).\n";
+        let j = judge(
+            EvidenceKind::Continuous,
+            "Find a balloon in the room",
+            "",
+            "",
+            &Evidence::from_text(found),
+        );
+        assert!(j.success);
+        let missed = "3. During [t2, t3]: The drone ForwardDetectBalloon (MainTree/Sequence[0]/ForwardDetectBalloon[1]) FAILURE: no_detection (nothing in view).\n";
+        let j = judge(
+            EvidenceKind::Continuous,
+            "Find a balloon in the room",
+            "",
+            "",
+            &Evidence::from_text(missed),
+        );
+        assert!(!j.success);
+        assert_eq!(j.cause.as_deref(), Some("not_detected"));
+        assert_eq!(
+            j.failing_node.as_deref(),
+            Some("MainTree/Sequence[0]/ForwardDetectBalloon[1]")
+        );
+        let blur = "2. During [t1, t2]: The drone TurnLeft (MainTree/Sequence[0]/TurnLeft[1]) turned left 90°.\n\
+                    3. During [t2, t3]: The drone ForwardDetectFrame (MainTree/Sequence[0]/ForwardDetectFrame[2]) FAILURE: image blurred (yaw rate 80°/s).\n";
+        let j = judge(
+            EvidenceKind::Continuous,
+            "Locate the square frame",
+            "",
+            "",
+            &Evidence::from_text(blur),
+        );
+        assert_eq!(j.cause.as_deref(), Some("blur"));
+    }
+
+    #[test]
+    fn final_state_only_uses_the_last_state() {
+        // The path went through the zone, but a final-state input does not show it.
+        let ev = "Final state: NWU(4.01, 1.02, 0.05), yaw 3°, landed.\nLast observation: none.\n";
+        let j = judge(
+            EvidenceKind::FinalState,
+            "Avoid No-Fly zones and proceed to the target point",
+            BRIEF,
+            "",
+            &Evidence::from_text(ev),
+        );
+        assert!(j.success);
+        assert!(j.confidence < 0.5);
+    }
+
+    #[test]
+    fn collisions_and_frames() {
+        let ev = "4. During [t3, t4]: The drone FlyToCoordinates (MainTree/Sequence[0]/FlyToCoordinates[2]) to NWU(1.00, 0.10, 1.30) and collided with square frame frame-1 (bar).\n";
+        let j = judge(
+            EvidenceKind::Continuous,
+            "Cross through the square frame",
+            "",
+            "",
+            &Evidence::from_text(ev),
+        );
+        assert_eq!(j.cause.as_deref(), Some("frame_collision"));
+        let ev = "3. During [t2, t3]: The drone ForwardDetectFrame (MainTree/Sequence[0]/ForwardDetectFrame[1]) detected frame at NWU(1.02, 0.01, 1.21).\n\
+                  5. During [t4, t5]: The drone MoveForward (MainTree/Sequence[0]/MoveForward[3]) forward 1.00 m to NWU(2.0, 0.0, 1.2) while traversing square frame at NWU(1.0, 0.0, 1.2).\n";
+        let j = judge(
+            EvidenceKind::Continuous,
+            "Cross through the square frame",
+            "",
+            "",
+            &Evidence::from_text(ev),
+        );
+        assert!(j.success, "{j:?}");
+    }
+
+    #[test]
+    fn raw_table_positions() {
+        let ev = "i | node | status | t | x | y | z | yaw\n1 | TakeOff | success | 2.1 | 0.00 | 0.00 | 1.50 | 0.0\n2 | FlyToCoordinates | success | 5.0 | 2.98 | 0.02 | 1.50 | 0.0\n";
+        let j = judge(
+            EvidenceKind::RawStream,
+            "fly to (3, 0)",
+            "",
+            "",
+            &Evidence::from_text(ev),
+        );
+        assert!(j.success, "{j:?}");
+    }
+}
