@@ -168,7 +168,9 @@ impl Blackboards {
         let e = &mut self.entries[slot as usize];
         e.exists = true;
         let Some(tag) = tag else { return Ok(()) };
-        if tag.is_any() {
+        // generic and string ports never lock an entry (a string is the
+        // universal donor, and a string reader accepts any value as text)
+        if tag.is_any() || tag.is_string() {
             return Ok(());
         }
         match e.ty {
@@ -366,6 +368,15 @@ impl BlackboardMut<'_> {
                 false,
                 self.now,
             )
+            .map_err(|e| bb_err(key, e))
+    }
+
+    /// Writes a raw value without locking the entry's type (like a script
+    /// assignment: a typed entry converts it).
+    pub fn set_value(&mut self, key: &str, value: Value) -> Result<(), BlackboardError> {
+        let slot = self.bbs.resolve(ROOT, key);
+        self.bbs
+            .write(slot, value, Writer::Untyped, false, self.now)
             .map_err(|e| bb_err(key, e))
     }
 
