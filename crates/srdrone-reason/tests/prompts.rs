@@ -144,3 +144,16 @@ fn modify_prompts_hierarchical_and_ablation() {
     assert_eq!(msgs.len(), 4);
     golden("modify_explanation_only_repair.txt", &text);
 }
+
+#[test]
+fn experience_snapshots_are_shown_indented() {
+    let mut req = plan_request();
+    req.experiences[0].snapshot = Some(tree("<Land/>"));
+    let user = &prompt::plan_messages(&req, false).unwrap()[1].content;
+    assert!(
+        user.contains(
+            "   The plan it was learned on:\n   <root BTCPP_format=\"4\">\n     <BehaviorTree"
+        ),
+        "{user}"
+    );
+}
