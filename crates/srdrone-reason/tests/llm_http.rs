@@ -676,3 +676,25 @@ fn switches_to_max_completion_tokens_when_asked() {
         "the switch sticks"
     );
 }
+
+#[test]
+fn https_stack_starts_and_fails_cleanly_on_a_plain_server() {
+    // The mock speaks plain HTTP: the TLS handshake fails with a typed
+    // error (this also checks the rustls crypto provider is linked).
+    let server = MockServer::start(vec![Reply::json(&verdict_json())]);
+    let https = server.base.replace("http://", "https://");
+    let ctx = SpecContext {
+        env: Some(Box::new(|_| None)),
+        http: HttpOverrides {
+            max_retries: Some(0),
+            ..Default::default()
+        },
+        ..Default::default()
+    };
+    let r = from_spec(&format!("openai-compatible:{https}:m"), &ctx).unwrap();
+    let e = r.judge(&judge_request()).unwrap_err();
+    assert!(
+        matches!(e, ReasonerError::Provider { status: None, .. }),
+        "{e}"
+    );
+}
