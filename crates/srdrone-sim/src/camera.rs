@@ -65,6 +65,24 @@ fn normal(rng: &mut ChaCha8Rng) -> f64 {
     rng.sample(StandardNormal)
 }
 
+/// Distance from `o` (inside the room) along unit `d` to the room boundary.
+fn room_exit(world: &World, o: Vec3, d: Vec3) -> f64 {
+    let r = &world.room;
+    let mut t = f64::INFINITY;
+    for (oi, di, lo, hi) in [
+        (o.x, d.x, r.min.x, r.max.x),
+        (o.y, d.y, r.min.y, r.max.y),
+        (o.z, d.z, r.min.z, r.max.z),
+    ] {
+        if di > 1e-12 {
+            t = t.min((hi - oi) / di);
+        } else if di < -1e-12 {
+            t = t.min((lo - oi) / di);
+        }
+    }
+    t.max(0.0)
+}
+
 /// Produces one camera frame.
 #[allow(clippy::too_many_arguments)]
 pub fn capture(
@@ -153,9 +171,14 @@ pub fn capture(
                 let ci = rng.random_range(0..params.false_positive_classes.len());
                 let x = rng.random_range(-tan_h..tan_h);
                 let y = rng.random_range(-tan_v..tan_v);
-                let depth = rng.random_range(0.5..params.range_m.max(0.6));
                 let dir = pose.forward + pose.right * x + pose.up * y;
                 let dir = dir * (1.0 / dir.norm());
+                // Free space: stay inside the room.
+                let max_depth = params.range_m.min(room_exit(world, pose.origin, dir));
+                let depth = rng.random_range(0.0..1.0) * (max_depth - 0.5).max(0.0) + 0.5;
+                if max_depth < 0.5 {
+                    continue;
+                }
                 let score = rng.random_range(0.3..0.6);
                 let (cx, cy) = (w / 2.0 + f_px * x, h / 2.0 - f_px * y);
                 let half = rng.random_range(5.0..30.0);

@@ -478,7 +478,8 @@ pub struct CameraParams {
     pub h50_px: f64,
     /// Logistic slope of p over apparent size, px (default 4).
     pub h_slope_px: f64,
-    /// Poisson rate of false positives per frame (default 0.01).
+    /// Poisson rate of false positives per frame (default 0.002: 0.1 per second
+    /// at 50 Hz, the reference's 0.01 per frame at 10 Hz).
     pub false_positives_per_frame: f64,
     /// Classes a false positive may have.
     pub false_positive_classes: Vec<String>,
@@ -514,7 +515,7 @@ impl CameraParams {
             p_max: 0.95,
             h50_px: 15.0,
             h_slope_px: 4.0,
-            false_positives_per_frame: 0.01,
+            false_positives_per_frame: 0.002,
             false_positive_classes: vec!["balloon".into(), "frame".into(), "landing_mark".into()],
             bearing_sigma_deg: 0.7,
             range_sigma_frac: 0.03,
