@@ -5,7 +5,7 @@ use std::fmt;
 
 use serde::{Deserialize, Serialize};
 
-use crate::types::Role;
+use crate::types::{CallRecord, Role};
 
 /// One machine-readable problem with a reply, a tree or an edit: what the
 /// repair prompt shows the reasoner, and what error messages list.
@@ -111,6 +111,9 @@ pub enum ReasonerError {
         status: Option<u16>,
         /// What went wrong.
         message: String,
+        /// What the call had already spent when it failed (earlier
+        /// attempts of the same call), if anything.
+        spent: Option<Box<CallRecord>>,
     },
     /// The replies stayed unusable (not JSON, wrong shape, disallowed
     /// values) after the bounded repairs.
@@ -124,6 +127,8 @@ pub enum ReasonerError {
         issues: Vec<ValidationIssue>,
         /// The last reply text (for reports).
         last_reply: String,
+        /// What the call spent (all its attempts).
+        spent: Option<Box<CallRecord>>,
     },
     /// The plan stayed invalid for the caller's validator after the bounded
     /// repairs (see [`crate::plan_with_repair`]).
@@ -193,4 +198,17 @@ pub enum ReasonerError {
     /// The scripted test double ran out of replies or got an unexpected role.
     #[error("scripted reasoner: {0}")]
     Script(String),
+}
+
+impl ReasonerError {
+    /// The accounting of the attempts a failed call had already made (so
+    /// their tokens are still counted), if any.
+    pub fn spent(&self) -> Option<&CallRecord> {
+        match self {
+            ReasonerError::Provider { spent, .. } | ReasonerError::InvalidReply { spent, .. } => {
+                spent.as_deref()
+            }
+            _ => None,
+        }
+    }
 }

@@ -281,6 +281,7 @@ impl HttpBackend {
             attempts: 0,
             status: None,
             message: format!("cannot build the HTTP client: {e}"),
+            spent: None,
         })?;
         Ok(HttpBackend {
             limit: Semaphore::new(config.max_concurrency),
@@ -515,6 +516,7 @@ impl ChatBackend for HttpBackend {
                             attempts,
                             status: Some(400),
                             message: format!("provider rejects response_format: {message}"),
+                            spent: None,
                         });
                     }
                     *level += 1;
@@ -528,6 +530,7 @@ impl ChatBackend for HttpBackend {
                             attempts,
                             status: Some(400),
                             message,
+                            spent: None,
                         });
                     }
                     downgrades += 1;
@@ -541,6 +544,7 @@ impl ChatBackend for HttpBackend {
                         attempts,
                         status,
                         message,
+                        spent: None,
                     })
                 }
                 Attempt::Retry {
@@ -555,6 +559,7 @@ impl ChatBackend for HttpBackend {
                             attempts,
                             status,
                             message,
+                            spent: None,
                         });
                     }
                     let wait = match retry_after {

@@ -227,7 +227,18 @@ impl LlmReasoner {
                 response_format: response_format.clone(),
                 sampling: sampling.clone(),
             };
-            let reply = self.backend.chat(role, &req)?;
+            let reply = match self.backend.chat(role, &req) {
+                Ok(r) => r,
+                Err(mut e) => {
+                    // Earlier attempts of this call spent tokens: keep them.
+                    if record.attempts > 1 {
+                        if let ReasonerError::Provider { spent, .. } = &mut e {
+                            *spent = Some(Box::new(record));
+                        }
+                    }
+                    return Err(e);
+                }
+            };
             match reply.usage {
                 Some(u) => {
                     record.prompt_tokens += u.prompt_tokens;
@@ -259,6 +270,7 @@ impl LlmReasoner {
                             attempts: record.attempts,
                             issues,
                             last_reply: reply.text,
+                            spent: Some(Box::new(record)),
                         });
                     }
                     let truncated = reply.finish_reason.as_deref() == Some("length");

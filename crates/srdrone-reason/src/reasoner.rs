@@ -175,7 +175,8 @@ impl<T> Repaired<T> {
 }
 
 /// A repair loop that ended without a valid reply: the error, and every
-/// call it made (so tokens of failed attempts are still counted).
+/// call it made, the failed last one included when it had spent tokens
+/// (so tokens of failed attempts are still counted).
 #[derive(Debug, thiserror::Error)]
 #[error("{error}")]
 pub struct RepairError {
@@ -201,7 +202,10 @@ pub fn plan_with_repair(
     loop {
         let answered = match reasoner.plan(&req) {
             Ok(a) => a,
-            Err(error) => return Err(RepairError { error, records }),
+            Err(error) => {
+                records.extend(error.spent().cloned());
+                return Err(RepairError { error, records });
+            }
         };
         records.push(answered.record);
         match validator.validate_plan(&answered.value.xml) {
@@ -249,7 +253,10 @@ pub fn modify_with_repair(
     loop {
         let answered = match reasoner.modify(&req) {
             Ok(a) => a,
-            Err(error) => return Err(RepairError { error, records }),
+            Err(error) => {
+                records.extend(error.spent().cloned());
+                return Err(RepairError { error, records });
+            }
         };
         records.push(answered.record);
         match validator.validate_modification(&answered.value) {

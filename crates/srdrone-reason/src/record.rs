@@ -336,6 +336,7 @@ impl ChatBackend for Replay {
                 attempts: e.attempts,
                 status: e.status,
                 message: format!("{} (replayed)", e.message),
+                spent: None,
             }),
             (None, None) => Err(rec_err(&self.path, format!("exchange {key} has no reply"))),
         }

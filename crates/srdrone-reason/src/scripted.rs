@@ -134,6 +134,7 @@ impl ScriptedReasoner {
                 attempts: 1,
                 status: None,
                 message,
+                spent: None,
             }),
             Scripted::Decline(role, reason) => Err(ReasonerError::Declined { role, reason }),
             other => Ok((other, record)),

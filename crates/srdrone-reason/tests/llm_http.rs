@@ -300,8 +300,11 @@ fn non_json_replies() {
             attempts,
             issues,
             last_reply,
+            spent,
         } => {
             assert_eq!((role, attempts), (Role::Judge, 3));
+            let spent = spent.expect("the failed call's usage is kept");
+            assert_eq!((spent.attempts, spent.prompt_tokens), (3, 300));
             assert!(
                 issues.iter().any(|i| i.path.as_deref() == Some("/success")),
                 "{issues:?}"

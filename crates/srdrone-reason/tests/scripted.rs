@@ -146,3 +146,50 @@ fn boxed_and_shared_reasoners_and_totals() {
         None
     );
 }
+
+#[test]
+fn failed_llm_calls_keep_their_usage_in_the_repair_records() {
+    use std::sync::Mutex;
+    // Two unusable replies, then the provider fails: the 2 spent attempts
+    // still reach the repair loop's records.
+    struct Flaky(Mutex<u32>);
+    impl ChatBackend for Flaky {
+        fn chat(&self, role: Role, _: &ChatRequest) -> Result<ChatReply, ReasonerError> {
+            let mut n = self.0.lock().unwrap();
+            *n += 1;
+            if *n <= 2 {
+                Ok(ChatReply {
+                    text: "no idea".into(),
+                    finish_reason: None,
+                    usage: Some(Usage {
+                        prompt_tokens: 50,
+                        completion_tokens: 5,
+                    }),
+                    latency_ms: 3,
+                    retries: 0,
+                })
+            } else {
+                Err(ReasonerError::Provider {
+                    role,
+                    endpoint: "test".into(),
+                    attempts: 5,
+                    status: Some(503),
+                    message: "down".into(),
+                    spent: None,
+                })
+            }
+        }
+    }
+    let r = LlmReasoner::new(LlmConfig::new("t", "m"), Box::new(Flaky(Mutex::new(0))));
+    let err = plan_with_repair(&r, &plan_request(), &|_: &str| Ok(()), 2).unwrap_err();
+    assert!(matches!(
+        err.error,
+        ReasonerError::Provider {
+            status: Some(503),
+            ..
+        }
+    ));
+    assert_eq!(err.records.len(), 1);
+    assert_eq!(err.records[0].prompt_tokens, 100);
+    assert_eq!(err.records[0].attempts, 3);
+}
