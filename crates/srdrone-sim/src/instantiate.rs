@@ -14,7 +14,8 @@ pub const PLACEMENT_TRIES: u32 = 2000;
 /// The task's world for `seed`: the room, every briefing object, and every
 /// hidden object with its `Placement` ranges sampled (uniformly, by
 /// rejection sampling that honours `min_dist_from_start`, `avoid` with
-/// `clearance_m`, and the room). Deterministic in `seed`; objects keep the
+/// `clearance_m`, the room, and [`START_CLEARANCE_M`] between any solid and
+/// the start). Deterministic in `seed`; objects keep the
 /// order briefing-then-hidden. An object id present both in the briefing
 /// and in the hidden list is taken from the hidden list (the briefing may
 /// show a nominal placement).
@@ -82,6 +83,10 @@ pub fn instantiate(task: &Task, seed: u64) -> Result<Scene, SimError> {
                     last_reason = format!("centre {d:.2} m from the start < {m} m");
                     continue;
                 }
+            }
+            if let Some(why) = blocks_start(&shape, start) {
+                last_reason = why;
+                continue;
             }
             if let Some(why) = outside_room(&shape, task) {
                 last_reason = why;
@@ -165,6 +170,31 @@ fn moved(s: &Shape, c: Vec3, yaw: Option<f64>) -> Shape {
         _ => {}
     }
     s
+}
+
+/// Clearance every placed solid keeps from the start position, m (the
+/// default drone radius plus a margin), so the vehicle can always be built.
+pub const START_CLEARANCE_M: f64 = 0.5;
+
+/// Why a solid placed as `s` would block the start, if it does.
+fn blocks_start(s: &Shape, start: Vec3) -> Option<String> {
+    if matches!(s, Shape::NoFlyZone { .. } | Shape::LandingMark { .. }) {
+        return None;
+    }
+    let w = World::new(&Scene {
+        room: Default::default(),
+        objects: vec![SceneObject {
+            id: "x".into(),
+            shape: s.clone(),
+        }],
+    })
+    .ok()?;
+    match w.nearest_obstacle(start) {
+        Some((d, _)) if d < START_CLEARANCE_M => Some(format!(
+            "solid within {d:.2} m of the start (< {START_CLEARANCE_M} m)"
+        )),
+        _ => None,
+    }
 }
 
 /// Why the shape sticks out of the room, if it does.
@@ -352,6 +382,33 @@ mod tests {
             .unwrap_err()
             .to_string()
             .contains("range x"));
+    }
+
+    #[test]
+    fn solids_keep_clear_of_the_start_and_for_task_builds() {
+        let mut t = task();
+        t.hidden = vec![HiddenObject {
+            object: SceneObject {
+                id: "box-1".into(),
+                shape: Shape::Box {
+                    center: Vec3::new(1.0, 0.0, 1.5),
+                    size: Vec3::new(0.6, 1.0, 3.0),
+                    yaw_deg: 0.0,
+                },
+            },
+            placement: Some(Placement {
+                x: Some([-1.5, 1.5]),
+                y: Some([-1.5, 1.5]),
+                ..Default::default()
+            }),
+        }];
+        for seed in 0..100 {
+            let s = instantiate(&t, seed).unwrap();
+            let w = World::new(&s).unwrap();
+            let (d, _) = w.nearest_obstacle(Vec3::ZERO).unwrap();
+            assert!(d >= START_CLEARANCE_M, "seed {seed}: {d}");
+            crate::SimVehicle::for_task(&t, crate::SimParams::default(), seed).unwrap();
+        }
     }
 
     #[test]

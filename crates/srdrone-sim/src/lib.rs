@@ -65,7 +65,7 @@ pub use control::{
     yaw_rate_command, PositionControl, Reference, Smoother, SmootherGoal, SmootherLimits,
 };
 pub use error::SimError;
-pub use instantiate::{instantiate, PLACEMENT_TRIES};
+pub use instantiate::{instantiate, PLACEMENT_TRIES, START_CLEARANCE_M};
 pub use params::{CameraParams, LocalisationNoise, SimParams, WindParams};
 pub use rng::{stream, Subsystem};
 pub use vehicle::{SimVehicle, Simulator};

@@ -217,6 +217,17 @@ impl SimVehicle {
         Ok(v)
     }
 
+    /// The world of `task` for `seed` ([`crate::instantiate`]) with the
+    /// vehicle at the task's start.
+    pub fn for_task(
+        task: &srdrone_msg::Task,
+        params: SimParams,
+        seed: u64,
+    ) -> Result<Self, SimError> {
+        let scene = crate::instantiate(task, seed)?;
+        Self::new(scene, task.start, params, seed)
+    }
+
     /// The parameters.
     pub fn params(&self) -> &SimParams {
         &self.params

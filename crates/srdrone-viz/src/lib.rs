@@ -47,6 +47,6 @@ mod shapes;
 
 pub use render::{
     render_png, render_side_view, render_side_view_png, render_svg, render_top_view,
-    render_top_view_png, write_pictures, Pictures, RenderOptions, VizError,
+    render_top_view_png, write_pictures, write_pictures_with, Pictures, RenderOptions, VizError,
 };
 pub use shapes::View;

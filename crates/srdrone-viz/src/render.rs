@@ -717,6 +717,16 @@ pub fn render_side_view_png(log: &FlightLog, opts: &RenderOptions) -> Result<Vec
 /// Writes `stem-top.svg`, `stem-top.png`, `stem-side.svg` and
 /// `stem-side.png` into `dir` (created if missing) with default options.
 pub fn write_pictures(log: &FlightLog, dir: &Path, stem: &str) -> Result<Pictures, VizError> {
+    write_pictures_with(log, dir, stem, &RenderOptions::default())
+}
+
+/// [`write_pictures`] with options.
+pub fn write_pictures_with(
+    log: &FlightLog,
+    dir: &Path,
+    stem: &str,
+    opts: &RenderOptions,
+) -> Result<Pictures, VizError> {
     if stem.is_empty() || stem.contains(['/', '\\']) {
         return Err(VizError::BadOption {
             name: "stem",
@@ -727,7 +737,6 @@ pub fn write_pictures(log: &FlightLog, dir: &Path, stem: &str) -> Result<Picture
         path: dir.to_path_buf(),
         source,
     })?;
-    let opts = RenderOptions::default();
     let write = |name: String, bytes: &[u8]| -> Result<PathBuf, VizError> {
         let path = dir.join(name);
         std::fs::write(&path, bytes).map_err(|source| VizError::Io {
@@ -739,16 +748,16 @@ pub fn write_pictures(log: &FlightLog, dir: &Path, stem: &str) -> Result<Picture
     Ok(Pictures {
         top_svg: write(
             format!("{stem}-top.svg"),
-            render_top_view(log, &opts)?.as_bytes(),
+            render_top_view(log, opts)?.as_bytes(),
         )?,
-        top_png: write(format!("{stem}-top.png"), &render_top_view_png(log, &opts)?)?,
+        top_png: write(format!("{stem}-top.png"), &render_top_view_png(log, opts)?)?,
         side_svg: write(
             format!("{stem}-side.svg"),
-            render_side_view(log, &opts)?.as_bytes(),
+            render_side_view(log, opts)?.as_bytes(),
         )?,
         side_png: write(
             format!("{stem}-side.png"),
-            &render_side_view_png(log, &opts)?,
+            &render_side_view_png(log, opts)?,
         )?,
     })
 }
