@@ -449,6 +449,7 @@ impl SimVehicle {
                     }
                     if self.mode != FlightMode::Offboard {
                         self.hold_yaw = self.est_yaw;
+                        self.hold_target = self.stopping_point();
                     }
                     self.mode = FlightMode::Offboard;
                     CommandState::Accepted
@@ -605,9 +606,6 @@ impl SimVehicle {
                         false,
                     ),
                 };
-                if sp.position.is_none() && sp.velocity.is_none() {
-                    // Yaw-only setpoint: hold where we are.
-                }
                 let (ys, yr) = match (sp.yaw, sp.yaw_rate) {
                     (Some(y), _) => (Some(y), None),
                     (None, Some(r)) => (None, Some(r)),
@@ -654,6 +652,17 @@ impl SimVehicle {
                 self.enter_land();
             }
             _ => {}
+        }
+        // In offboard, a later setpoint without position or velocity holds
+        // where the vehicle is then, not at an older hold point.
+        if self.mode == FlightMode::Offboard {
+            if let Some(sp) = self.setpoint {
+                if let Some(p) = sp.position {
+                    self.hold_target = p;
+                } else if sp.velocity.is_some() {
+                    self.hold_target = self.stopping_point();
+                }
+            }
         }
         let (gxy, gz, yaw_sp, rate_sp, climb) = self.goals();
         let p = &self.params;

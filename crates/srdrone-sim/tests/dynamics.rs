@@ -284,3 +284,35 @@ fn wind_pushes_and_controller_holds() {
     );
     assert!(v.attitude().pitch < -0.01, "pitch {}", v.attitude().pitch);
 }
+
+#[test]
+fn yaw_only_setpoint_holds_where_the_vehicle_is() {
+    let mut v = sim(Scene::default(), SimParams::ideal(), 1);
+    takeoff(&mut v, 1.0);
+    v.set_setpoint(TrajectorySetpoint {
+        velocity: Some(Vec3::new(0.8, 0.0, 0.0)),
+        ..Default::default()
+    });
+    accept(
+        &mut v,
+        VehicleCommand::SetMode {
+            mode: FlightMode::Offboard,
+        },
+    );
+    let mut ev = Vec::new();
+    fly(&mut v, 3.0, &mut ev);
+    let x_then = truth(&v).x;
+    assert!(x_then > 1.5);
+    v.set_setpoint(TrajectorySetpoint {
+        yaw: Some(1.0),
+        ..Default::default()
+    });
+    fly(&mut v, 5.0, &mut ev);
+    let p = truth(&v);
+    assert!(
+        p.x > x_then && p.x < x_then + 0.6,
+        "stopped near {x_then}, at {p}"
+    );
+    assert!(v.truth().unwrap().velocity.norm() < 0.05);
+    assert!((v.attitude().yaw - 1.0).abs() < 0.02);
+}
