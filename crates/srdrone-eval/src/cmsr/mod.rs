@@ -70,6 +70,9 @@ pub struct StepEvent {
     /// `collision`, `nfz_enter`, `nfz_exit`, `frame_crossing`, `sighting`,
     /// `geofence`, `envelope`, `failsafe`.
     pub kind: String,
+    /// The object, zone or frame the event names, if any.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub subject: Option<String>,
     /// The event in words.
     pub text: String,
 }
@@ -235,8 +238,8 @@ pub fn narrate_with(trace: &Trace, log: &FlightLog, params: &CmsrParams) -> Sema
     }
 }
 
-/// The last action node that went RUNNING at or before... after `t_us`
-/// without completing (from the transition records), as (path, id).
+/// The last non-control node that went RUNNING after `t_us` (from the
+/// transition records), as (path, id): the node running when the log ends.
 fn running_node(log: &FlightLog, t_us: u64) -> (Option<String>, Option<String>) {
     let mut found = (None, None);
     for tr in log.transitions.iter().filter(|t| t.t_us >= t_us) {
@@ -305,11 +308,25 @@ fn run_step(
             }
         ));
     }
-    let relations = memory
+    let mut relations: Vec<Relation> = memory
         .objects
         .iter()
         .map(|o| relation::infer(&motion, o, seg, params))
         .collect();
+    // A zone entry the drone perceived as an event is told once, by the
+    // event; the geometric fact stays in the JSON form.
+    for r in relations.iter_mut() {
+        let perceived = step_events
+            .iter()
+            .any(|e| e.kind.starts_with("nfz_") && e.subject.as_deref() == Some(r.object.as_str()));
+        if perceived
+            && r.safety
+                .iter()
+                .any(|f| matches!(f, SafetyFact::InsideZone { .. }))
+        {
+            r.text.clear();
+        }
+    }
     SemStep {
         index: step.index,
         path: Some(step.path.clone()),
@@ -332,13 +349,17 @@ fn describe_event(
     sightings: &mut Vec<Sighting>,
 ) -> Option<StepEvent> {
     use crate::geom::{fmt_nwu, fmt_t};
+    let mut subject: Option<String> = None;
     let (kind, text) = match &e.kind {
         EventKind::Collision {
             object,
             point,
             speed_m_s,
         } => (
-            "collision",
+            {
+                subject = Some(object.clone());
+                "collision"
+            },
             format!(
                 "COLLIDED with {object} at {} at {} ({:.1} m/s)",
                 fmt_nwu(*point),
@@ -347,7 +368,10 @@ fn describe_event(
             ),
         ),
         EventKind::NoFlyZoneEnter { zone, position } => (
-            "nfz_enter",
+            {
+                subject = Some(zone.clone());
+                "nfz_enter"
+            },
             format!(
                 "ENTERED no-fly zone {zone} at {} at {}",
                 fmt_nwu(*position),
@@ -355,7 +379,10 @@ fn describe_event(
             ),
         ),
         EventKind::NoFlyZoneExit { zone, position } => (
-            "nfz_exit",
+            {
+                subject = Some(zone.clone());
+                "nfz_exit"
+            },
             format!(
                 "left no-fly zone {zone} at {} at {}",
                 fmt_nwu(*position),
@@ -367,6 +394,7 @@ fn describe_event(
             inside_opening,
             point,
         } => {
+            subject = Some(frame.clone());
             let name = memory
                 .nearest("frame", *point, 1.5)
                 .map(|m| format!("square frame {} at {}", m.id, fmt_nwu(m.position)))
@@ -431,6 +459,7 @@ fn describe_event(
     Some(StepEvent {
         t_us: e.t_us,
         kind: kind.to_string(),
+        subject,
         text,
     })
 }

@@ -95,7 +95,14 @@ fn nfz_flight_narrative() {
     assert!(l1.starts_with("During [t0, t1] (0.0-1.0 s) MainTree/Sequence[0]/TakeOff[0]: TakeOff succeeded; the drone took off to 1.00 m"), "{l1}");
     let l2 = &sem.lines[2].text;
     assert!(l2.contains("FlyToCoordinates succeeded; the drone moved forward 4.00 m, left 1.00 m (world +x 4.00 m, +y 1.00 m) to NWU(4.00, 1.00, 1.00)"), "{l2}");
-    assert!(l2.contains("inside no-fly zone nfz-1 for"), "{l2}");
+    assert!(
+        !l2.contains("inside no-fly zone nfz-1 for"),
+        "told once, by the event: {l2}"
+    );
+    assert!(sem.steps[1].relations.iter().any(|r| r
+        .safety
+        .iter()
+        .any(|f| matches!(f, SafetyFact::InsideZone { .. }))));
     assert!(
         l2.contains("ENTERED no-fly zone nfz-1 at NWU(0.75, 0.19, 1.00)"),
         "{l2}"
