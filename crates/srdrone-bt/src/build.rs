@@ -123,6 +123,40 @@ pub fn blackboard_key<'a>(value: &'a str, port: &'a str) -> Option<&'a str> {
     None
 }
 
+/// `parent/ID[index]` without the formatting machinery.
+fn child_path(parent: &str, id: &str, index: usize) -> String {
+    let mut s = String::with_capacity(parent.len() + id.len() + 6);
+    s.push_str(parent);
+    s.push('/');
+    s.push_str(id);
+    s.push('[');
+    push_decimal(&mut s, index as u64);
+    s.push(']');
+    s
+}
+
+fn push_decimal(s: &mut String, mut v: u64) {
+    let mut buf = [0u8; 20];
+    let mut i = buf.len();
+    loop {
+        i -= 1;
+        buf[i] = b'0' + (v % 10) as u8;
+        v /= 10;
+        if v == 0 {
+            break;
+        }
+    }
+    s.push_str(std::str::from_utf8(&buf[i..]).unwrap_or("0"));
+}
+
+/// Appends `::uid`; returns the number of bytes appended.
+fn push_uid(s: &mut String, uid: u32) -> usize {
+    let before = s.len();
+    s.push_str("::");
+    push_decimal(s, uid as u64);
+    s.len() - before
+}
+
 /// A SubTree literal port keeps its numeric type (#1121).
 fn typed_literal(s: &str) -> Value {
     if let Ok(i) = s.parse::<i64>() {
@@ -174,7 +208,7 @@ struct Builder<'a> {
     bbs: Blackboards,
     infos: Vec<NodeInfo>,
     text: String,
-    ids: HashMap<String, Rc<str>>,
+    ids: crate::factory::NameMap<Rc<str>>,
     stack: Vec<String>,
     sub_paths: HashSet<String>,
     count: usize,
@@ -210,13 +244,16 @@ pub(crate) fn build(
         bbs: Blackboards::new(),
         infos: Vec::new(),
         text: String::new(),
-        ids: HashMap::new(),
+        ids: Default::default(),
         stack: vec![main.id.clone()],
         sub_paths: HashSet::new(),
         count: 0,
         warnings,
     };
     let root = b.node(&main.root, ROOT, "", &main.id, 0, 1)?;
+    b.text.shrink_to_fit();
+    b.infos.shrink_to_fit();
+    b.bbs.entries.shrink_to_fit();
     Ok(Tree::new(
         root,
         b.bbs,
@@ -271,17 +308,23 @@ impl<'a> Builder<'a> {
         r
     }
 
+    /// Records a node; `name` is the tail of `path`, before `suffix_len`
+    /// bytes (`::uid` of unnamed nodes).
     fn add_info(
         &mut self,
         id: &str,
         kind: NodeKind,
-        name: &str,
+        name_len: usize,
+        suffix_len: usize,
         path: &str,
         def_path: &str,
     ) -> u32 {
         let id = self.intern(id);
-        let name = self.push_str(name);
         let path = self.push_str(path);
+        let name = (
+            path.0 + path.1 - (name_len + suffix_len) as u32,
+            name_len as u32,
+        );
         let def_path = self.push_str(def_path);
         self.infos.push(NodeInfo {
             id,
@@ -467,7 +510,7 @@ impl<'a> Builder<'a> {
         index: usize,
         depth: usize,
     ) -> Result<Node, BuildError> {
-        let def_path = format!("{parent_def}/{}[{index}]", x.id);
+        let def_path = child_path(parent_def, &x.id, index);
         let err = |kind: BuildErrorKind, pos: Pos| BuildError {
             kind: Box::new(kind),
             path: def_path.clone(),
@@ -501,12 +544,15 @@ impl<'a> Builder<'a> {
         let id = model.id.as_str();
         let uid = self.infos.len() as u32 + 1;
         let name = x.attr("name").unwrap_or(id);
-        let path = if name == id {
-            format!("{prefix}{name}::{uid}")
+        let mut path = String::with_capacity(prefix.len() + name.len() + 8);
+        path.push_str(prefix);
+        path.push_str(name);
+        let suffix_len = if name == id {
+            push_uid(&mut path, uid)
         } else {
-            format!("{prefix}{name}")
+            0
         };
-        let idx = self.add_info(id, kind, name, &path, &def_path);
+        let idx = self.add_info(id, kind, name.len(), suffix_len, &path, &def_path);
         let conds = self.conds(x, board, &def_path)?;
         let ports = self.bind_ports(x, &reg.decl, board, &def_path)?;
         let n = x.children.len();
@@ -617,10 +663,17 @@ impl<'a> Builder<'a> {
                 x.pos,
             ));
         }
+        let shown = name.unwrap_or(sub_id);
+        let suffix_len = if name.is_some() {
+            0
+        } else {
+            inst_path.len() - prefix.len() - sub_id.len()
+        };
         let idx = self.add_info(
             "SubTree",
             NodeKind::SubTree,
-            name.unwrap_or(sub_id),
+            shown.len(),
+            suffix_len,
             &inst_path,
             &def_path,
         );

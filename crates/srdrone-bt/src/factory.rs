@@ -33,6 +33,31 @@ pub struct NodeInit<'a> {
     pub def_path: &'a str,
 }
 
+/// FNV-1a: a fast hasher for the short, trusted keys of the registry.
+#[derive(Default, Clone, Copy)]
+pub(crate) struct Fnv(u64);
+
+impl std::hash::Hasher for Fnv {
+    fn finish(&self) -> u64 {
+        self.0
+    }
+    fn write(&mut self, bytes: &[u8]) {
+        let mut h = if self.0 == 0 {
+            0xcbf2_9ce4_8422_2325
+        } else {
+            self.0
+        };
+        for b in bytes {
+            h ^= *b as u64;
+            h = h.wrapping_mul(0x0100_0000_01b3);
+        }
+        self.0 = h;
+    }
+}
+
+/// A map keyed by short names.
+pub(crate) type NameMap<V> = HashMap<String, V, std::hash::BuildHasherDefault<Fnv>>;
+
 pub(crate) type BuiltinCtor = fn(&mut NodeSite<'_>) -> Result<Box<dyn Behavior>, BuildErrorKind>;
 pub(crate) type UserCtor = Box<dyn Fn(&NodeInit<'_>) -> Box<dyn Behavior>>;
 
@@ -54,7 +79,7 @@ pub(crate) struct Registration {
 /// substituting test doubles, including for built-ins).
 pub struct Factory {
     regs: Vec<Registration>,
-    index: HashMap<String, usize>,
+    index: NameMap<usize>,
     pub(crate) enums: Rc<HashMap<String, i64>>,
     pub(crate) types: HashMap<String, TypeTag>,
     options: BuildOptions,
@@ -71,7 +96,7 @@ impl Factory {
     pub fn new() -> Factory {
         let mut f = Factory {
             regs: Vec::new(),
-            index: HashMap::new(),
+            index: NameMap::default(),
             enums: Rc::new(HashMap::new()),
             types: HashMap::new(),
             options: BuildOptions::default(),

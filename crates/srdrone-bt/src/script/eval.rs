@@ -161,6 +161,9 @@ fn b2d(b: bool) -> Value {
 impl Program {
     /// Runs every statement; the value of the last one.
     pub(crate) fn eval(&self, env: &mut Env<'_>) -> Result<Value, String> {
+        if let [only] = &self.stmts[..] {
+            return only.eval(env);
+        }
         let mut last = Value::Double(0.0);
         for s in &self.stmts {
             last = s.eval(env)?;
@@ -169,14 +172,23 @@ impl Program {
     }
 }
 
+#[inline]
 fn read_var(env: &Env<'_>, slot: Slot) -> Result<Value, String> {
     let e = env.bbs.entry(slot);
-    if !e.exists {
-        return Err(format!("variable not found: {}", e.key));
+    match (&e.value, e.exists) {
+        (Some(v), true) => Ok(v.clone()),
+        _ => Err(var_error(env, slot)),
     }
-    match &e.value {
-        Some(v) => Ok(v.clone()),
-        None => Err(format!("the variable [{}] is not initialized", e.key)),
+}
+
+#[cold]
+#[inline(never)]
+fn var_error(env: &Env<'_>, slot: Slot) -> String {
+    let e = env.bbs.entry(slot);
+    if !e.exists {
+        format!("variable not found: {}", e.key)
+    } else {
+        format!("the variable [{}] is not initialized", e.key)
     }
 }
 
@@ -320,59 +332,32 @@ fn text_of(v: &Value) -> String {
 }
 
 impl C {
+    #[inline]
     fn eval(&self, env: &mut Env<'_>) -> Result<Value, String> {
         match self {
             C::Const(v) => Ok(v.clone()),
             C::Var(slot) => read_var(env, *slot),
             C::Unary(op, a) => {
                 let v = a.eval(env)?;
-                let Some(x) = num(&v) else {
-                    return Err(format!("invalid unary operator for a {}", v.type_name()));
-                };
-                Ok(match op {
-                    UnaryOp::Neg => Value::Double(-x),
-                    UnaryOp::Not => b2d(x == 0.0),
-                    UnaryOp::Complement => {
-                        if !(i64::MIN as f64..=i64::MAX as f64).contains(&x) {
-                            return Err("number out of range for bitwise complement".to_string());
-                        }
-                        Value::Double(!(x as i64) as f64)
-                    }
-                })
+                eval_unary(*op, v)
             }
-            C::Binary(op @ (BinOp::And | BinOp::Or), a, b) => {
-                let av = to_bool_operand(&a.eval(env)?, *op)?;
-                if env.strict {
-                    // short-circuit (strict fix of quirk Q16)
-                    if (*op == BinOp::And && !av) || (*op == BinOp::Or && av) {
-                        return Ok(b2d(av));
-                    }
-                    let bv = to_bool_operand(&b.eval(env)?, *op)?;
-                    return Ok(b2d(bv));
-                }
-                let bv = to_bool_operand(&b.eval(env)?, *op)?;
-                Ok(b2d(if *op == BinOp::And {
-                    av && bv
-                } else {
-                    av || bv
-                }))
-            }
+            C::Binary(op @ (BinOp::And | BinOp::Or), a, b) => eval_logic(*op, a, b, env),
             C::Binary(op, a, b) => {
                 let av = a.eval(env)?;
                 let bv = b.eval(env)?;
-                arith(*op, &av, &bv)
-            }
-            C::Compare(first, rest) => {
-                let mut lhs = first.eval(env)?;
-                for (op, e) in rest {
-                    let rhs = e.eval(env)?;
-                    if !compare(*op, &lhs, &rhs, env.enums)? {
-                        return Ok(b2d(false));
+                match (op, &av, &bv) {
+                    (BinOp::Add, Value::Double(x), Value::Double(y)) => Ok(Value::Double(x + y)),
+                    (BinOp::Add, Value::Int(x), Value::Int(y)) => {
+                        Ok(Value::Double(*x as f64 + *y as f64))
                     }
-                    lhs = rhs;
+                    (BinOp::Add, Value::Double(x), Value::Int(y))
+                    | (BinOp::Add, Value::Int(y), Value::Double(x)) => {
+                        Ok(Value::Double(x + *y as f64))
+                    }
+                    _ => arith(*op, &av, &bv),
                 }
-                Ok(b2d(true))
             }
+            C::Compare(first, rest) => eval_compare(first, rest, env),
             C::Ternary(c, a, b) => {
                 let cv = c.eval(env)?;
                 let t = match &cv {
@@ -385,63 +370,134 @@ impl C {
                     b.eval(env)
                 }
             }
-            C::BadAssign => Err("assignment left operand not a blackboard entry".to_string()),
-            C::Assign(op, slot, value) => {
-                let slot = *slot;
-                let key = env.bbs.entry(slot).key.to_string();
-                match op {
-                    AssignOp::Define => {
-                        let e = &mut env.bbs.entries[slot as usize];
-                        e.exists = true;
-                    }
-                    AssignOp::Set => {
-                        if !env.bbs.entry(slot).exists {
-                            return Err(format!(
-                                "the blackboard entry [{key}] does not exist; use [:=] instead of [=] to create it"
-                            ));
-                        }
-                    }
-                    _ => {
-                        let e = env.bbs.entry(slot);
-                        if !e.exists || e.value.is_none() {
-                            return Err(format!(
-                                "the left operand of the compound assignment, [{key}], is not initialized"
-                            ));
-                        }
-                    }
-                }
-                let rhs = value.eval(env)?;
-                let newv = match op {
-                    AssignOp::Define | AssignOp::Set => rhs,
-                    _ => {
-                        let cur = env
-                            .bbs
-                            .entry(slot)
-                            .value
-                            .clone()
-                            .unwrap_or(Value::Double(0.0));
-                        compound(*op, &cur, &rhs, &key)?
-                    }
-                };
-                let (now, lenient) = (env.now, env.lenient);
-                env.bbs
-                    .write(slot, newv, Writer::Untyped, lenient, now)
-                    .map_err(|e| match e {
-                        BbError::Convert(r) => format!("cannot assign to [{key}]: {r}"),
-                        BbError::TypeLocked { entry, value } => {
-                            format!("cannot assign a {value} to [{key}] of type {entry}")
-                        }
-                        BbError::NotFound | BbError::Empty => format!("cannot assign to [{key}]"),
-                    })?;
-                Ok(env
-                    .bbs
-                    .entry(slot)
-                    .value
-                    .clone()
-                    .unwrap_or(Value::Double(0.0)))
+            C::BadAssign => Err(bad_assign()),
+            C::Assign(op, slot, value) => eval_assign(*op, *slot, value, env),
+        }
+    }
+}
+
+#[cold]
+fn bad_assign() -> String {
+    "assignment left operand not a blackboard entry".to_string()
+}
+
+#[inline(never)]
+fn eval_unary(op: UnaryOp, v: Value) -> Result<Value, String> {
+    let Some(x) = num(&v) else {
+        return Err(format!("invalid unary operator for a {}", v.type_name()));
+    };
+    Ok(match op {
+        UnaryOp::Neg => Value::Double(-x),
+        UnaryOp::Not => b2d(x == 0.0),
+        UnaryOp::Complement => {
+            if !(i64::MIN as f64..=i64::MAX as f64).contains(&x) {
+                return Err("number out of range for bitwise complement".to_string());
+            }
+            Value::Double(!(x as i64) as f64)
+        }
+    })
+}
+
+#[inline(never)]
+fn eval_logic(op: BinOp, a: &C, b: &C, env: &mut Env<'_>) -> Result<Value, String> {
+    let av = to_bool_operand(&a.eval(env)?, op)?;
+    if env.strict {
+        // short-circuit (strict fix of quirk Q16)
+        if (op == BinOp::And && !av) || (op == BinOp::Or && av) {
+            return Ok(b2d(av));
+        }
+        let bv = to_bool_operand(&b.eval(env)?, op)?;
+        return Ok(b2d(bv));
+    }
+    let bv = to_bool_operand(&b.eval(env)?, op)?;
+    Ok(b2d(if op == BinOp::And { av && bv } else { av || bv }))
+}
+
+#[inline(never)]
+fn eval_compare(first: &C, rest: &[(CmpOp, C)], env: &mut Env<'_>) -> Result<Value, String> {
+    let mut lhs = first.eval(env)?;
+    for (op, e) in rest {
+        let rhs = e.eval(env)?;
+        let ok = match (num_fast(&lhs), num_fast(&rhs)) {
+            (Some(x), Some(y)) => cmp_num(*op, x, y),
+            _ => compare(*op, &lhs, &rhs, env.enums)?,
+        };
+        if !ok {
+            return Ok(b2d(false));
+        }
+        lhs = rhs;
+    }
+    Ok(b2d(true))
+}
+
+#[inline]
+fn num_fast(v: &Value) -> Option<f64> {
+    match v {
+        Value::Int(i) => Some(*i as f64),
+        Value::Double(d) => Some(*d),
+        _ => None,
+    }
+}
+
+#[cold]
+fn entry_key(env: &Env<'_>, slot: Slot) -> String {
+    env.bbs.entry(slot).key.to_string()
+}
+
+#[inline(never)]
+fn eval_assign(op: AssignOp, slot: Slot, value: &C, env: &mut Env<'_>) -> Result<Value, String> {
+    match op {
+        AssignOp::Define => {
+            env.bbs.entries[slot as usize].exists = true;
+        }
+        AssignOp::Set => {
+            if !env.bbs.entry(slot).exists {
+                return Err(format!(
+                    "the blackboard entry [{}] does not exist; use [:=] instead of [=] to create it",
+                    entry_key(env, slot)
+                ));
+            }
+        }
+        _ => {
+            let e = env.bbs.entry(slot);
+            if !e.exists || e.value.is_none() {
+                return Err(format!(
+                    "the left operand of the compound assignment, [{}], is not initialized",
+                    entry_key(env, slot)
+                ));
             }
         }
     }
+    let rhs = value.eval(env)?;
+    let newv = match op {
+        AssignOp::Define | AssignOp::Set => rhs,
+        _ => {
+            let cur = env
+                .bbs
+                .entry(slot)
+                .value
+                .clone()
+                .unwrap_or(Value::Double(0.0));
+            compound(op, &cur, &rhs, &entry_key(env, slot))?
+        }
+    };
+    let (now, lenient) = (env.now, env.lenient);
+    if let Err(e) = env.bbs.write(slot, newv, Writer::Untyped, lenient, now) {
+        let key = entry_key(env, slot);
+        return Err(match e {
+            BbError::Convert(r) => format!("cannot assign to [{key}]: {r}"),
+            BbError::TypeLocked { entry, value } => {
+                format!("cannot assign a {value} to [{key}] of type {entry}")
+            }
+            BbError::NotFound | BbError::Empty => format!("cannot assign to [{key}]"),
+        });
+    }
+    Ok(env
+        .bbs
+        .entry(slot)
+        .value
+        .clone()
+        .unwrap_or(Value::Double(0.0)))
 }
 
 fn compound(op: AssignOp, cur: &Value, rhs: &Value, key: &str) -> Result<Value, String> {
