@@ -263,3 +263,57 @@ fn disabled_camera_has_no_frames() {
     assert!(v.latest_detections(CameraId::Down).is_none());
     assert!(v.latest_detections(CameraId::Forward).is_some());
 }
+
+#[test]
+fn position_noise_grows_with_range() {
+    let spread = |x: f64| {
+        let target = Vec3::new(x, 0.0, 1.0);
+        let mut v = hover_and_look(
+            vec![balloon(target)],
+            SimParams::default(),
+            Vec3::new(-1.0, 0.0, 1.0),
+            0.0,
+        );
+        let mut sum2 = 0.0;
+        let mut n = 0.0;
+        for _ in 0..200 {
+            v.spin(DT_US).unwrap();
+            for o in v.latest_detections(CameraId::Forward).unwrap().objects {
+                if o.class_name == "balloon" && o.position.dist(target) < 1.0 {
+                    sum2 += o.position.dist(target).powi(2);
+                    n += 1.0;
+                }
+            }
+        }
+        assert!(n > 50.0, "too few detections at {x}: {n}");
+        (sum2 / n).sqrt()
+    };
+    let near = spread(1.2);
+    let far = spread(4.5);
+    assert!(far > 2.0 * near, "near {near} far {far}");
+}
+
+#[test]
+fn motion_blur_at_high_speed() {
+    let mut v = hover_and_look(
+        vec![balloon(Vec3::new(5.5, 0.0, 1.0))],
+        SimParams::ideal(),
+        Vec3::new(-4.0, 0.0, 1.0),
+        0.0,
+    );
+    v.set_setpoint(TrajectorySetpoint {
+        velocity: Some(Vec3::new(2.0, 0.0, 0.0)),
+        yaw: Some(0.0),
+        ..Default::default()
+    });
+    let mut fast_frames = 0;
+    for _ in 0..150 {
+        v.spin(DT_US).unwrap();
+        if v.truth().unwrap().velocity.norm() > 1.6 {
+            fast_frames += 1;
+            let d = v.latest_detections(CameraId::Forward).unwrap();
+            assert!(d.blurred && d.objects.is_empty());
+        }
+    }
+    assert!(fast_frames > 50, "{fast_frames}");
+}
