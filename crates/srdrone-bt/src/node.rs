@@ -136,6 +136,10 @@ impl Conds {
     pub(crate) fn has_pre(&self) -> bool {
         self.pre.iter().any(Option::is_some)
     }
+
+    pub(crate) fn has_post(&self) -> bool {
+        self.on_success.is_some() || self.on_failure.is_some() || self.post.is_some()
+    }
 }
 
 /// A port as bound in the XML.
@@ -275,7 +279,7 @@ impl Node {
                 self.behavior.tick(&mut cx)?
             }
         };
-        if new.is_completed() && self.conds.is_some() {
+        if new.is_completed() && self.conds.as_ref().is_some_and(|c| c.has_post()) {
             self.run_post(core, new)?;
         }
         if new == NodeStatus::Skipped {

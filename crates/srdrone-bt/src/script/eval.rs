@@ -27,6 +27,10 @@ enum C {
     Ternary(Box<C>, Box<C>, Box<C>),
     Assign(AssignOp, Slot, Box<C>),
     BadAssign,
+    /// `key op number` (arithmetic), evaluated without cloning the entry.
+    ArithVarConst(BinOp, Slot, Value),
+    /// `key cmp number`, evaluated without cloning the entry.
+    CmpVarConst(CmpOp, Slot, Value),
 }
 
 /// A compiled script.
@@ -65,7 +69,14 @@ pub(crate) fn compile_ast(
             ExprKind::Binary(op, a, b) => {
                 let a = sub(a)?;
                 let b = sub(b)?;
-                C::Binary(*op, a, b)
+                match (op, &*a, &*b) {
+                    (
+                        BinOp::Add | BinOp::Sub | BinOp::Mul | BinOp::Div,
+                        C::Var(slot),
+                        C::Const(k @ (Value::Int(_) | Value::Double(_))),
+                    ) => C::ArithVarConst(*op, *slot, k.clone()),
+                    _ => C::Binary(*op, a, b),
+                }
             }
             ExprKind::Compare(a, rest) => {
                 let a = sub(a)?;
@@ -73,7 +84,12 @@ pub(crate) fn compile_ast(
                 for (op, x) in rest {
                     r.push((*op, *sub(x)?));
                 }
-                C::Compare(a, r)
+                match (&*a, &r[..]) {
+                    (C::Var(slot), [(op, C::Const(k @ (Value::Int(_) | Value::Double(_))))]) => {
+                        C::CmpVarConst(*op, *slot, k.clone())
+                    }
+                    _ => C::Compare(a, r),
+                }
             }
             ExprKind::Ternary(a, b, c) => {
                 let a = sub(a)?;
@@ -372,6 +388,31 @@ impl C {
             }
             C::BadAssign => Err(bad_assign()),
             C::Assign(op, slot, value) => eval_assign(*op, *slot, value, env),
+            C::ArithVarConst(op, slot, k) => {
+                let e = env.bbs.entry(*slot);
+                if let (true, Some(x), Some(y)) =
+                    (e.exists, e.value.as_ref().and_then(num_fast), num_fast(k))
+                {
+                    return Ok(Value::Double(match op {
+                        BinOp::Add => x + y,
+                        BinOp::Sub => x - y,
+                        BinOp::Mul => x * y,
+                        _ => x / y,
+                    }));
+                }
+                let v = read_var(env, *slot)?;
+                arith(*op, &v, k)
+            }
+            C::CmpVarConst(op, slot, k) => {
+                let e = env.bbs.entry(*slot);
+                if let (true, Some(x), Some(y)) =
+                    (e.exists, e.value.as_ref().and_then(num_fast), num_fast(k))
+                {
+                    return Ok(b2d(cmp_num(*op, x, y)));
+                }
+                let v = read_var(env, *slot)?;
+                Ok(b2d(compare(*op, &v, k, env.enums)?))
+            }
         }
     }
 }
