@@ -1,7 +1,7 @@
 //! A stand-in manifest for tests, benches and examples: the reference node
 //! library's IDs and ports (`srdrone-reference-implementation.md` §5), the
 //! paper's `ForwardDetectBalloon`, position outputs on the detectors, an
-//! optional `altitude` override on `FlyToCoordinates`, and the engine
+//! `HLand` (precision landing on the mark below), and the engine
 //! built-ins the planner uses. Real runs use the profile's manifest
 //! (`srdrone bt nodes --profile P`); the planner only relies on IDs and
 //! port types, so it adapts to what a profile declares.
@@ -103,7 +103,7 @@ pub fn drone_models() -> Vec<NodeModel> {
             false,
             vec![
                 port("coordinates", In, "Position3D", None),
-                port("altitude", In, "double", Some("")),
+                port("timeout_s", In, "double", Some("30")),
             ],
         ),
         mv("MoveForward"),
@@ -158,7 +158,7 @@ pub fn drone_models() -> Vec<NodeModel> {
             vec![
                 port("classtype", In, "std::string", None),
                 port("ForwardObjData", Out, "ObjData", None),
-                port("ObjectPosition", Out, "Position3D", None),
+                port("ForwardObjPosition", Out, "Position3D", None),
             ],
         ),
         model(
@@ -168,8 +168,14 @@ pub fn drone_models() -> Vec<NodeModel> {
             vec![
                 port("classtype", In, "std::string", None),
                 port("DownObjData", Out, "ObjData", None),
-                port("ObjectPosition", Out, "Position3D", None),
+                port("DownObjPosition", Out, "Position3D", None),
             ],
+        ),
+        model(
+            "HLand",
+            NodeKind::Action,
+            false,
+            vec![port("classtype", In, "std::string", Some("landing_mark"))],
         ),
     ]
 }

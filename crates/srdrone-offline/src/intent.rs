@@ -696,8 +696,15 @@ fn read_clause(c: &str, intent: &mut MissionIntent) -> Result<bool, OfflineError
             return Ok(true);
         }
     }
+    // "find the landing mark and land on it": the mark of the last search.
+    let on_it = mentions_land
+        && has_any(
+            c,
+            &["on it", "on top of it", "onto it", "on that", "on the mark"],
+        )
+        && matches!(intent.steps.last(), Some(Step::Search { class, .. }) if class == "landing_mark");
     // Precision landing.
-    if mentions_land && class.as_deref() == Some("landing_mark") {
+    if on_it || (mentions_land && class.as_deref() == Some("landing_mark")) {
         if search {
             intent.steps.push(Step::Search {
                 class: "landing_mark".into(),
@@ -1213,6 +1220,18 @@ mod tests {
                     camera: Camera::Forward
                 },
                 Step::Land
+            ]
+        );
+        assert_eq!(
+            steps("Find the landing mark and land on it"),
+            vec![
+                Step::Search {
+                    class: "landing_mark".into(),
+                    camera: Camera::Down
+                },
+                Step::LandOn {
+                    class: "landing_mark".into()
+                }
             ]
         );
         assert_eq!(

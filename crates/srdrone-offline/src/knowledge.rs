@@ -147,12 +147,27 @@ impl SceneKnowledge {
         let tuples = tuples(&s);
         let ranges = axis_ranges(&s);
         // Canonical and prose forms share the keyword tests below.
-        if s.starts_with("start") && s.contains("yaw") {
+        let about_start = s.starts_with("start")
+            || s.contains("drone starts")
+            || s.contains("starts landed")
+            || s.contains("start pose");
+        if about_start && (s.contains("yaw") || s.contains("facing") || s.contains("landed")) {
             if let Some(p) = tuples.first() {
-                self.start.position = *p;
+                self.start.position = Vec3::new(p.x, p.y, 0.0);
             }
             if let Some(y) = number_after(&s, "yaw") {
                 self.start.yaw_deg = y;
+            } else if let Some(i) = s.find("facing ") {
+                let w = &s[i + 7..];
+                self.start.yaw_deg = if w.starts_with("+y") || w.starts_with("y") {
+                    90.0
+                } else if w.starts_with("-x") {
+                    180.0
+                } else if w.starts_with("-y") {
+                    -90.0
+                } else {
+                    0.0
+                };
             }
             return;
         }
@@ -171,19 +186,28 @@ impl SceneKnowledge {
             }
             return;
         }
-        if has_any(
-            &s,
-            &[
-                "no-fly",
-                "no fly",
-                "nofly",
-                "nfz",
-                "restricted",
-                "forbidden",
-                "keep-out",
-                "keep out",
-            ],
-        ) {
+        let zone_like = ranges.x.is_some()
+            && ranges.y.is_some()
+            && !s.contains("room")
+            && has_any(
+                &s,
+                &["covers", "other", "second", "another", "zone", "area"],
+            );
+        if zone_like
+            || has_any(
+                &s,
+                &[
+                    "no-fly",
+                    "no fly",
+                    "nofly",
+                    "nfz",
+                    "restricted",
+                    "forbidden",
+                    "keep-out",
+                    "keep out",
+                ],
+            )
+        {
             let polygon = polygon_list(&s).or_else(|| match (ranges.x, ranges.y) {
                 (Some(x), Some(y)) => Some(vec![[x.0, y.0], [x.1, y.0], [x.1, y.1], [x.0, y.1]]),
                 _ => None,
@@ -485,10 +509,17 @@ pub(crate) fn sentences(text: &str) -> Vec<String> {
     let mut out = Vec::new();
     let mut cur = String::new();
     let chars: Vec<char> = text.chars().collect();
+    let mut depth = 0i32;
     for (i, &c) in chars.iter().enumerate() {
         let next_ws = chars.get(i + 1).is_none_or(|n| n.is_whitespace());
+        match c {
+            '(' | '[' => depth += 1,
+            ')' | ']' => depth = (depth - 1).max(0),
+            _ => {}
+        }
         let blank_line = c == '\n' && chars.get(i + 1) == Some(&'\n');
-        if blank_line || ((c == '.' || c == '!' || c == '?') && next_ws) {
+        if blank_line || ((c == '.' || c == '!' || c == '?' || (c == ';' && depth == 0)) && next_ws)
+        {
             if !cur.trim().is_empty() {
                 out.push(cur.trim().to_string());
             }
@@ -827,5 +858,20 @@ mod tests {
         assert_eq!(sentences("Go to (1.5, 2). Then land.").len(), 2);
         assert_eq!(numbers("move -1.5 m then 2."), vec![(5, -1.5), (17, 2.0)]);
         assert_eq!(tuples("at (1; 2; 1.5) and (3,4)").len(), 2);
+    }
+}
+
+#[cfg(test)]
+mod more_tests {
+    use super::*;
+
+    #[test]
+    fn two_zones_in_one_sentence_and_start_pose() {
+        let k = SceneKnowledge::from_briefing_text(
+            "The drone starts landed at (-1, -1, 0) facing +y.\nTwo no-fly zones: one covers x from 1 to 1.8 m and y from 0.5 to 3.5 m; the other covers x from 2.3 to 3 m and y from -1 to 1.2 m.",
+        );
+        assert_eq!(k.no_fly_zones().len(), 2);
+        assert_eq!(k.start.yaw_deg, 90.0);
+        assert_eq!(k.start.position, Vec3::new(-1.0, -1.0, 0.0));
     }
 }

@@ -38,12 +38,15 @@ pub mod intent;
 pub mod judge;
 pub mod knowledge;
 pub mod planner;
+pub mod reasoner;
+pub mod reflect;
 pub mod xml;
 
 pub use error::OfflineError;
 pub use intent::{parse_instruction, MissionIntent, Step};
 pub use knowledge::{render_briefing, SceneKnowledge};
 pub use planner::{plan, Plan, PlanOptions};
+pub use reasoner::OfflineReasoner;
 
 /// The offline reasoner's label and model name in every report.
 pub const MODEL_NAME: &str = "offline (rule-based)";

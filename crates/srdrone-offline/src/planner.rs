@@ -994,8 +994,8 @@ impl<'a> Builder<'a> {
                 let pts = self.search_points_down();
                 let mut options = Vec::new();
                 let here = self.with_settle(d.clone());
-                let cont = if continuation {
-                    self.land_on_nodes(class)?
+                let cont: Vec<XmlNode> = if continuation {
+                    self.land_on_nodes_from(class, self.pos)?
                 } else {
                     Vec::new()
                 };
@@ -1255,35 +1255,42 @@ impl<'a> Builder<'a> {
         Ok(())
     }
 
-    /// The steps that land on a found `class` (its position in a key).
-    fn land_on_nodes(&mut self, class: &str) -> Result<Vec<XmlNode>, OfflineError> {
+    /// The steps that land on a found `class`, each with its comment. The
+    /// profile's `HLand` (which centres over the mark below and lands on
+    /// it) is used when it exists; otherwise fly above the detected
+    /// position, detect again from there, re-centre and land.
+    fn land_on_nodes(&mut self, class: &str) -> Result<Vec<(XmlNode, String)>, OfflineError> {
+        let what = class.replace('_', " ");
+        if let Some(h) = self.hland(class) {
+            return Ok(vec![(
+                parent("RetryUntilSuccessful", &[("num_attempts", "2".into())], vec![h]),
+                format!("Precision landing on the {what} just detected below (HLand centres over it, then lands)"),
+            )]);
+        }
         let key = match self.known.get(class) {
             Some(Known::Key(k)) => k.clone(),
             None => {
                 return Err(OfflineError::cannot_plan(format!(
-                    "landing on the {} needs a detector that outputs its position",
-                    class.replace('_', " ")
+                    "landing on the {what} needs a detector that outputs its position"
                 )))
             }
         };
-        let mut out = Vec::new();
         let above = self.above_node(&key)?;
-        out.push(above.clone());
-        // Look again from straight above (closer, so more precise), then land.
         let (d, _) = self.detector(class, Camera::Down)?;
-        out.push(parent(
-            "RetryUntilSuccessful",
-            &[("num_attempts", "3".into())],
-            vec![self.with_settle(d)],
-        ));
-        out.push(above);
-        if let Some(hl) = self.hland()? {
-            out.push(hl);
-        } else {
-            self.model("Land", "land")?;
-            out.push(node("Land", &[]));
-        }
-        Ok(out)
+        self.model("Land", "land")?;
+        Ok(vec![
+            (above.clone(), format!("Fly above the detected {what}")),
+            (
+                parent(
+                    "RetryUntilSuccessful",
+                    &[("num_attempts", "3".into())],
+                    vec![self.with_settle(d)],
+                ),
+                format!("Detect the {what} again from straight above (closer, more precise)"),
+            ),
+            (above, format!("Centre over the refined {what} position")),
+            (node("Land", &[]), format!("Land on the {what}")),
+        ])
     }
 
     fn land_on_nodes_from(
@@ -1291,7 +1298,11 @@ impl<'a> Builder<'a> {
         class: &str,
         _from: Vec3,
     ) -> Result<Vec<XmlNode>, OfflineError> {
-        self.land_on_nodes(class)
+        Ok(self
+            .land_on_nodes(class)?
+            .into_iter()
+            .map(|(n, _)| n)
+            .collect())
     }
 
     /// A node that flies above the position in `key` at the search altitude.
@@ -1349,27 +1360,28 @@ impl<'a> Builder<'a> {
         ))
     }
 
-    /// HLand with its required inputs bound, when the profile has it and
-    /// something earlier produces those inputs.
-    fn hland(&self) -> Result<Option<XmlNode>, OfflineError> {
-        let Some(m) = self.m.node("HLand") else {
-            return Ok(None);
-        };
+    /// HLand with its inputs bound, when the profile has it: `classtype`
+    /// set to the class, other required inputs bound to earlier outputs of
+    /// the same type.
+    fn hland(&self, class: &str) -> Option<XmlNode> {
+        let m = self.m.node("HLand")?;
         let mut x = XmlNode::new("HLand");
         for p in m
             .ports
             .iter()
             .filter(|p| p.direction == PortDirection::Input)
         {
+            if p.name == "classtype" {
+                x.set_attr("classtype", class.to_string());
+                continue;
+            }
             if p.default.is_some() {
                 continue;
             }
-            match self.outputs.get(&p.type_name) {
-                Some(key) => x.set_attr(&p.name, format!("{{{key}}}")),
-                None => return Ok(None),
-            }
+            let key = self.outputs.get(&p.type_name)?;
+            x.set_attr(&p.name, format!("{{{key}}}"));
         }
-        Ok(Some(x))
+        Some(x)
     }
 
     fn land_on(&mut self, class: &str) -> Result<(), OfflineError> {
@@ -1383,23 +1395,8 @@ impl<'a> Builder<'a> {
                 return Ok(());
             }
         }
-        let nodes = self.land_on_nodes(class)?;
-        let what = class.replace('_', " ");
-        let mut it = nodes.into_iter();
-        if let Some(a) = it.next() {
-            self.push(a, format!("Fly above the detected {what}"));
-        }
-        if let Some(d) = it.next() {
-            self.push(
-                d,
-                format!("Detect the {what} again from straight above (closer, more precise)"),
-            );
-        }
-        if let Some(a) = it.next() {
-            self.push(a, format!("Centre over the refined {what} position"));
-        }
-        if let Some(l) = it.next() {
-            self.push(l, format!("Land on the {what}"));
+        for (n, c) in self.land_on_nodes(class)? {
+            self.push(n, c);
         }
         self.airborne = false;
         Ok(())

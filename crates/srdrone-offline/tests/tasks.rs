@@ -28,6 +28,23 @@ fn load(p: &Path) -> Task {
 fn check(task: &Task, briefing: &str, label: &str) -> String {
     let m = fixtures::reference_manifest();
     let k = SceneKnowledge::from_briefing_text(briefing);
+    // The text must tell the planner every zone and obstacle the structured briefing has.
+    let kinds = |objs: &[srdrone_msg::scene::SceneObject]| {
+        let mut v: Vec<&str> = objs.iter().map(|o| o.shape.class_name()).collect();
+        v.sort();
+        v
+    };
+    assert_eq!(
+        kinds(
+            &k.objects
+                .iter()
+                .filter(|o| o.shape.class_name() != "frame")
+                .cloned()
+                .collect::<Vec<_>>()
+        ),
+        kinds(&task.briefing.objects),
+        "{label}: objects read from the text"
+    );
     let p = plan(&task.instruction, &k, &m, &PlanOptions::default())
         .unwrap_or_else(|e| panic!("{label}: {e}\n{briefing}"));
     let doc = parse_str(&p.xml).unwrap_or_else(|e| panic!("{label}: {e}\n{}", p.xml));
