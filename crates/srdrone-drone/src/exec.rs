@@ -1,0 +1,335 @@
+//! The executor: validate a plan against the profile, build it with the
+//! drone nodes, and fly it in control cycles — tick the tree, spin the
+//! vehicle one control period (20 ms), record — until the tree finishes,
+//! the vehicle crashes or the time limit passes.
+
+use std::cell::RefCell;
+use std::collections::HashMap;
+use std::path::PathBuf;
+use std::rc::Rc;
+use std::time::Duration;
+
+use srdrone_bt::validate::Diagnostic;
+use srdrone_bt::{Factory, ManualClock, NodeStatus, VecCollector};
+use srdrone_msg::{
+    FlightEnd, FlightHeader, FlightLog, FlightMode, LandedState, Task, TransitionRecord, Vehicle,
+    VehicleError,
+};
+use srdrone_sim::{SimParams, SimVehicle};
+
+use crate::drone::DroneCtx;
+use crate::envelope::{Envelope, EnvelopeMode};
+use crate::error::ExecError;
+use crate::profile::{drone_models, profile_manifest, Profile};
+use crate::recorder::{sample, Recorder, SCHEMA_VERSION};
+
+/// Control period of the executor, µs (50 Hz).
+pub const CONTROL_PERIOD_US: u64 = 20_000;
+
+/// Options of [`fly`].
+#[derive(Debug, Clone)]
+pub struct ExecOptions {
+    /// World seed (placements, noise, wind).
+    pub seed: u64,
+    /// Envelope mode for soft limits (default `monitor`, the benchmark's).
+    pub envelope: EnvelopeMode,
+    /// Simulated-time limit, s (default 180).
+    pub time_limit_s: f64,
+    /// Hardware profile; `None`: the task's profile, resolved with
+    /// [`Profile::resolve`] in `profiles_dir`, else compiled in.
+    pub profile: Option<Profile>,
+    /// Where profile files live (e.g. the repository's `profiles/`).
+    pub profiles_dir: Option<PathBuf>,
+    /// Simulator parameters; `None`: the profile's.
+    pub sim_params: Option<SimParams>,
+    /// Record node transitions (default true).
+    pub record_transitions: bool,
+    /// After the tree finishes: keep simulating up to this long while the
+    /// vehicle is still landing, s (default 10).
+    pub settle_s: f64,
+}
+
+impl Default for ExecOptions {
+    fn default() -> Self {
+        ExecOptions {
+            seed: 0,
+            envelope: EnvelopeMode::Monitor,
+            time_limit_s: 180.0,
+            profile: None,
+            profiles_dir: None,
+            sim_params: None,
+            record_transitions: true,
+            settle_s: 10.0,
+        }
+    }
+}
+
+/// Everything [`fly_vehicle`] needs besides the vehicle and the plan.
+#[derive(Debug, Clone)]
+pub struct VehicleFlight {
+    /// The header to write (plan, seed, world, briefing …); `plan_xml`,
+    /// `profile`, `vehicle`, `envelope` and the schema are filled in.
+    pub header: FlightHeader,
+    /// Hardware profile.
+    pub profile: Profile,
+    /// The envelope (room, zones, mode).
+    pub envelope: Envelope,
+    /// Time limit, s.
+    pub time_limit_s: f64,
+    /// Record transitions.
+    pub record_transitions: bool,
+    /// Settling time after the tree finished, s.
+    pub settle_s: f64,
+}
+
+/// Registers every drone node the profile provides on `factory`, with the
+/// profile's port ranges, sharing `vehicle`, `envelope` and `recorder`.
+/// Returns the shared context.
+pub fn register_nodes(
+    factory: &mut Factory,
+    vehicle: Rc<RefCell<dyn Vehicle>>,
+    profile: &Profile,
+    envelope: Rc<RefCell<Envelope>>,
+    recorder: Recorder,
+) -> Rc<DroneCtx> {
+    let d = DroneCtx::new(vehicle, envelope, recorder, profile.limits);
+    crate::nodes::register_models(factory, drone_models(profile), &d);
+    d
+}
+
+/// Parses `plan_xml` and validates it against the profile's manifest;
+/// returns the document or every diagnostic (errors and warnings).
+pub fn validate_plan(
+    plan_xml: &str,
+    profile: &Profile,
+) -> Result<(srdrone_bt::Document, Vec<Diagnostic>), ExecError> {
+    let doc = srdrone_bt::parse::parse_str(plan_xml)?;
+    let diags = srdrone_bt::validate::validate(&doc, &profile_manifest(profile));
+    if !srdrone_bt::validate::is_valid(&diags) {
+        return Err(ExecError::Invalid {
+            profile: profile.name.clone(),
+            diagnostics: diags,
+        });
+    }
+    Ok((doc, diags))
+}
+
+/// Flies `plan_xml` for `task` in the simulator with `opts`. The plan is
+/// validated against the profile first (an invalid plan never flies).
+pub fn fly(task: &Task, plan_xml: &str, opts: &ExecOptions) -> Result<FlightLog, ExecError> {
+    if !(opts.time_limit_s.is_finite() && opts.time_limit_s > 0.0) {
+        return Err(ExecError::Options(format!(
+            "time limit must be positive, got {}",
+            opts.time_limit_s
+        )));
+    }
+    let profile = match &opts.profile {
+        Some(p) => p.clone(),
+        None => Profile::resolve(&task.profile, opts.profiles_dir.as_deref())?,
+    };
+    // Validate before building the world: no flight for an invalid plan.
+    validate_plan(plan_xml, &profile)?;
+    let mut world = srdrone_sim::instantiate(task, opts.seed)?;
+    world.room = task.room;
+    let params = opts
+        .sim_params
+        .clone()
+        .unwrap_or_else(|| profile.sim_params());
+    let radius = params.radius_m;
+    let sim = SimVehicle::new(world.clone(), task.start, params, opts.seed)?;
+    let mut envelope = Envelope::new(opts.envelope, task.room, radius, &profile.limits);
+    let mut briefed = srdrone_msg::Scene {
+        room: task.room,
+        objects: task.briefing.objects.clone(),
+    };
+    envelope.add_zones_from(&briefed);
+    envelope.add_zones_from(&world);
+    briefed.objects.clear();
+    let header = FlightHeader {
+        schema_version: SCHEMA_VERSION,
+        task_id: Some(task.id.clone()),
+        instruction: Some(task.instruction.clone()),
+        seed: opts.seed,
+        plan_xml: String::new(),
+        profile: String::new(),
+        vehicle: String::new(),
+        envelope: String::new(),
+        start: task.start,
+        briefing: task.briefing.clone(),
+        world,
+        telemetry_period_us: CONTROL_PERIOD_US,
+    };
+    let vehicle: Rc<RefCell<dyn Vehicle>> = Rc::new(RefCell::new(sim));
+    fly_vehicle(
+        vehicle,
+        plan_xml,
+        VehicleFlight {
+            header,
+            profile,
+            envelope,
+            time_limit_s: opts.time_limit_s,
+            record_transitions: opts.record_transitions,
+            settle_s: opts.settle_s,
+        },
+    )
+}
+
+/// Flies `plan_xml` on any vehicle (simulator or MAVLink). Validates the
+/// plan against the profile, builds it, then runs the control loop.
+pub fn fly_vehicle(
+    vehicle: Rc<RefCell<dyn Vehicle>>,
+    plan_xml: &str,
+    cfg: VehicleFlight,
+) -> Result<FlightLog, ExecError> {
+    let (doc, _warnings) = validate_plan(plan_xml, &cfg.profile)?;
+    let recorder = Recorder::new();
+    let envelope_mode = cfg.envelope.mode;
+    let envelope = Rc::new(RefCell::new(cfg.envelope));
+    let mut factory = Factory::new();
+    let d = register_nodes(
+        &mut factory,
+        vehicle.clone(),
+        &cfg.profile,
+        envelope.clone(),
+        recorder.clone(),
+    );
+    let clock = ManualClock::new();
+    let mut tree = factory.build(&doc, None)?.with_manual_clock(clock.clone());
+    let def_paths: HashMap<u32, String> = tree
+        .nodes()
+        .iter()
+        .map(|n| (n.uid.0, n.def_path.to_string()))
+        .collect();
+    let collector = VecCollector::without_idle();
+    if cfg.record_transitions {
+        tree.add_observer(Box::new(collector.clone()));
+    }
+    let mut header = cfg.header;
+    header.schema_version = SCHEMA_VERSION;
+    header.plan_xml = plan_xml.to_string();
+    header.profile = cfg.profile.name.clone();
+    header.vehicle = vehicle.borrow().describe();
+    header.envelope = envelope_mode.as_str().to_string();
+    header.telemetry_period_us = CONTROL_PERIOD_US;
+
+    let t0 = vehicle.borrow().time_us();
+    let limit_us = t0 + (cfg.time_limit_s * 1e6) as u64;
+    recorder.telemetry(sample(&*vehicle.borrow()));
+    let drain_transitions = |recorder: &Recorder| {
+        let recs = collector.take();
+        if !recs.is_empty() {
+            recorder.transitions(recs.into_iter().map(|r| TransitionRecord {
+                t_us: r.time_us + t0,
+                uid: r.uid,
+                path: def_paths.get(&r.uid).cloned().unwrap_or(r.path),
+                node_id: r.id,
+                from: r.from.as_str().to_string(),
+                to: r.to.as_str().to_string(),
+            }));
+        }
+    };
+    let spin = |recorder: &Recorder| -> Result<(), VehicleError> {
+        let r = vehicle.borrow_mut().spin(CONTROL_PERIOD_US);
+        let v = vehicle.borrow();
+        recorder.telemetry(sample(&*v));
+        drop(v);
+        let ev = vehicle.borrow_mut().drain_events();
+        recorder.events(envelope.borrow_mut().drain_events());
+        recorder.events(ev);
+        r
+    };
+
+    let end: (NodeStatus, String, bool) = loop {
+        let now = vehicle.borrow().time_us();
+        clock.set(Duration::from_micros(now - t0));
+        let r = tree.tick_once();
+        drain_transitions(&recorder);
+        recorder.events(envelope.borrow_mut().drain_events());
+        match r {
+            Ok(NodeStatus::Running) => {}
+            Ok(s) => {
+                break (s, "tree finished".into(), false);
+            }
+            Err(e) => {
+                tree.halt();
+                drain_transitions(&recorder);
+                break (NodeStatus::Failure, format!("tick error: {e}"), false);
+            }
+        }
+        if now >= limit_us {
+            tree.halt();
+            drain_transitions(&recorder);
+            break (
+                NodeStatus::Idle,
+                format!("time limit of {} s reached", cfg.time_limit_s),
+                false,
+            );
+        }
+        match spin(&recorder) {
+            Ok(()) => {}
+            Err(VehicleError::Crashed(why)) => {
+                // Let the nodes see the crash and fail with the reason.
+                let now = vehicle.borrow().time_us();
+                clock.set(Duration::from_micros(now - t0));
+                let _ = tree.tick_once();
+                tree.halt();
+                drain_transitions(&recorder);
+                break (NodeStatus::Failure, format!("crash: {why}"), true);
+            }
+            Err(e) => {
+                tree.halt();
+                drain_transitions(&recorder);
+                break (NodeStatus::Failure, format!("vehicle error: {e}"), false);
+            }
+        }
+        if d.crashed() {
+            let _ = tree.tick_once();
+            tree.halt();
+            drain_transitions(&recorder);
+            break (NodeStatus::Failure, "crash".into(), true);
+        }
+    };
+    let (status, reason, mut crashed) = end;
+    // Settle: let a landing finish, and give the telemetry a short tail.
+    if !crashed {
+        let settle_until = vehicle.borrow().time_us() + (cfg.settle_s * 1e6) as u64;
+        let mut tail = 25u32; // 0.5 s of tail after any landing
+        loop {
+            let st = vehicle.borrow().status();
+            let landing = st.mode == FlightMode::Land && st.landed != LandedState::OnGround;
+            if !landing {
+                if tail == 0 {
+                    break;
+                }
+                tail -= 1;
+            }
+            if vehicle.borrow().time_us() >= settle_until {
+                break;
+            }
+            if let Err(VehicleError::Crashed(_)) = spin(&recorder) {
+                crashed = true;
+                break;
+            }
+        }
+    }
+    let t_end = vehicle.borrow().time_us();
+    let rec = recorder.take();
+    let mut log = FlightLog::new(header);
+    log.telemetry = rec.telemetry;
+    log.actions = rec.actions;
+    let mut events = rec.events;
+    events.sort_by_key(|e| e.t_us);
+    log.events = events;
+    log.transitions = rec.transitions;
+    log.end = Some(FlightEnd {
+        t_us: t_end,
+        tree_status: match status {
+            NodeStatus::Success => "SUCCESS".into(),
+            NodeStatus::Failure => "FAILURE".into(),
+            _ => "HALTED".into(),
+        },
+        reason,
+        crashed,
+    });
+    Ok(log)
+}
