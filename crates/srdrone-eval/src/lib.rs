@@ -55,6 +55,7 @@
 #![deny(missing_docs)]
 
 pub mod cmsr;
+pub mod critical;
 mod error;
 pub mod evaluator;
 pub mod failset;
@@ -62,6 +63,7 @@ mod flight;
 pub mod geom;
 pub mod oracle;
 pub mod paths;
+pub mod synthetic;
 mod taskfile;
 pub mod tokens;
 mod trace;

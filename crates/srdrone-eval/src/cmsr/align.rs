@@ -143,7 +143,7 @@ pub(super) fn align(
         }
         for d in &s.detections {
             text.push_str("; ");
-            text.push_str(d);
+            text.push_str(&d.text());
         }
         text.push('.');
         lines.push(SemLine {

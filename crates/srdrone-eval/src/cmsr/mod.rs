@@ -98,8 +98,52 @@ pub struct SemStep {
     pub relations: Vec<Relation>,
     /// Perceived events in the segment.
     pub events: Vec<StepEvent>,
-    /// Detections reported by this node (E_t), in words.
-    pub detections: Vec<String>,
+    /// Detections reported by this node (E_t).
+    pub detections: Vec<DetectionNote>,
+}
+
+/// One observation of an information-capture node, as merged into O.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct DetectionNote {
+    /// The memory entry it merged into (`frame#1`, or a briefed id).
+    pub object: String,
+    /// Class label.
+    pub class_name: String,
+    /// The reported position, NWU m.
+    pub position: srdrone_msg::Vec3,
+    /// Camera.
+    pub camera: srdrone_msg::CameraId,
+    /// True when it created a new memory entry.
+    pub new: bool,
+    /// Sightings of the entry so far.
+    pub sightings: u32,
+    /// The entry's uncertainty, m.
+    pub uncertainty_m: f64,
+}
+
+impl DetectionNote {
+    /// In words: "detected new frame#1 at NWU(…)" / "re-detected frame#1 at
+    /// NWU(…) (3 sightings, ±0.05 m)".
+    pub fn text(&self) -> String {
+        format!(
+            "{} {} at {}{}",
+            if self.new {
+                "detected new"
+            } else {
+                "re-detected"
+            },
+            self.object,
+            crate::geom::fmt_nwu(self.position),
+            if self.sightings > 1 {
+                format!(
+                    " ({} sightings, ±{:.2} m)",
+                    self.sightings, self.uncertainty_m
+                )
+            } else {
+                String::new()
+            }
+        )
+    }
 }
 
 /// One numbered line of T_sem, tied to its node path.
@@ -296,17 +340,15 @@ fn run_step(
         };
         let (i, new) = memory.observe(&s);
         let m = &memory.objects[i];
-        detections.push(format!(
-            "{} {} at {}{}",
-            if new { "detected new" } else { "re-detected" },
-            m.id,
-            crate::geom::fmt_nwu(o.position),
-            if m.sightings > 1 {
-                format!(" ({} sightings, ±{:.2} m)", m.sightings, m.uncertainty_m)
-            } else {
-                String::new()
-            }
-        ));
+        detections.push(DetectionNote {
+            object: m.id.clone(),
+            class_name: o.class_name.clone(),
+            position: o.position,
+            camera: o.camera,
+            new,
+            sightings: m.sightings,
+            uncertainty_m: m.uncertainty_m,
+        });
     }
     let mut relations: Vec<Relation> = memory
         .objects

@@ -15,6 +15,7 @@
 //! are the successful negatives.
 
 mod category;
+pub mod gen;
 pub mod metrics;
 pub mod mutate;
 
