@@ -633,6 +633,12 @@ impl LeafCtx<'_> {
             .map_err(|e| self.core.error(idx, NodeError::Script(e.to_string())))
     }
 
+    pub(crate) fn exec(&mut self, p: &Program) -> Result<(), TickError> {
+        let idx = self.idx;
+        p.exec(&mut self.core.script_env())
+            .map_err(|e| self.core.error(idx, NodeError::Script(e)))
+    }
+
     pub(crate) fn compile_runtime(&mut self, code: &str) -> Result<Program, TickError> {
         let strict = self.core.opts.mode == Mode::Strict;
         let board = self.board;

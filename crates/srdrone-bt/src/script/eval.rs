@@ -175,6 +175,17 @@ fn b2d(b: bool) -> Value {
 }
 
 impl Program {
+    /// Runs every statement for its effects (the `Script` node).
+    pub(crate) fn exec(&self, env: &mut Env<'_>) -> Result<(), String> {
+        for s in &self.stmts {
+            match s {
+                C::Assign(op, slot, value) => assign(*op, *slot, value, env)?,
+                other => drop(other.eval(env)?),
+            }
+        }
+        Ok(())
+    }
+
     /// Runs every statement; the value of the last one.
     pub(crate) fn eval(&self, env: &mut Env<'_>) -> Result<Value, String> {
         if let [only] = &self.stmts[..] {
@@ -487,6 +498,18 @@ fn entry_key(env: &Env<'_>, slot: Slot) -> String {
 
 #[inline(never)]
 fn eval_assign(op: AssignOp, slot: Slot, value: &C, env: &mut Env<'_>) -> Result<Value, String> {
+    assign(op, slot, value, env)?;
+    Ok(env
+        .bbs
+        .entry(slot)
+        .value
+        .clone()
+        .unwrap_or(Value::Double(0.0)))
+}
+
+/// An assignment without producing its value.
+#[inline(never)]
+fn assign(op: AssignOp, slot: Slot, value: &C, env: &mut Env<'_>) -> Result<(), String> {
     match op {
         AssignOp::Define => {
             env.bbs.entries[slot as usize].exists = true;
@@ -533,12 +556,7 @@ fn eval_assign(op: AssignOp, slot: Slot, value: &C, env: &mut Env<'_>) -> Result
             BbError::NotFound | BbError::Empty => format!("cannot assign to [{key}]"),
         });
     }
-    Ok(env
-        .bbs
-        .entry(slot)
-        .value
-        .clone()
-        .unwrap_or(Value::Double(0.0)))
+    Ok(())
 }
 
 fn compound(op: AssignOp, cur: &Value, rhs: &Value, key: &str) -> Result<Value, String> {

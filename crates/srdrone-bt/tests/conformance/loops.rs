@@ -22,6 +22,8 @@ fn loops() {
             .strict().set("sum", "0").bb("sum", "6"),
         case("loop over a running child", r#"<LoopInt queue="1;2" value="{v}"><Act name="a" out="RSRS"/></LoopInt>"#, "R R R S")
             .strict().counts("a", 4, 2, 0),
+        case("loop without a value port still ticks its child", r#"<LoopInt queue="1;2"><Act name="a"/></LoopInt>"#, "R S")
+            .strict().counts("a", 2, 2, 0),
         case("bad literal queue", r#"<LoopInt queue="1;x" value="{v}"><AlwaysSuccess/></LoopInt>"#, "BUILD:queue"),
         case("missing dynamic entry is an empty queue", r#"<LoopInt queue="{nothing}" value="{v}"><AlwaysSuccess/></LoopInt>"#, "S"),
     ];

@@ -115,7 +115,11 @@ where
         let mut popped = false;
         if !self.child_running {
             if let Some(item) = self.queue.pop_front() {
-                cx.set_output(VALUE, item).map_err(|e| cx.err(e.into()))?;
+                match cx.set_output(VALUE, item) {
+                    // like BT.CPP, a loop without a `value` port still runs its child
+                    Ok(()) | Err(crate::PortError::Missing { .. }) => {}
+                    Err(e) => return Err(cx.err(e.into())),
+                }
                 popped = true;
             }
         }

@@ -67,7 +67,10 @@ struct Script(Code);
 impl Behavior for Script {
     #[inline]
     fn tick(&mut self, cx: &mut LeafCtx<'_>) -> Result<NodeStatus, TickError> {
-        self.0.run(cx)?;
+        match &self.0 {
+            Code::Static(p) => cx.exec(p)?,
+            Code::Dynamic(_) => drop(self.0.run(cx)?),
+        }
         Ok(NodeStatus::Success)
     }
 }
