@@ -419,6 +419,7 @@ pub fn run_all(cases: Vec<Case>) -> usize {
             failures.push(format!("  {} ({:?}): {e}", c.name, c.mode));
         }
     }
+    eprintln!("conformance: {n} cases");
     if !failures.is_empty() {
         panic!(
             "{} of {n} cases failed:\n{}",
