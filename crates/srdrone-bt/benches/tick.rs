@@ -37,8 +37,16 @@ fn bench_ticks(c: &mut Criterion) {
     let mut g = c.benchmark_group("tick");
     g.throughput(Throughput::Elements(N as u64));
     let cases: Vec<(&str, Tree, NodeStatus)> = vec![
-        ("sequence_1000_always_success", tree_of(&f, "Sequence", N, "<AlwaysSuccess/>"), NodeStatus::Success),
-        ("fallback_1000_always_failure", tree_of(&f, "Fallback", N, "<AlwaysFailure/>"), NodeStatus::Failure),
+        (
+            "sequence_1000_always_success",
+            tree_of(&f, "Sequence", N, "<AlwaysSuccess/>"),
+            NodeStatus::Success,
+        ),
+        (
+            "fallback_1000_always_failure",
+            tree_of(&f, "Fallback", N, "<AlwaysFailure/>"),
+            NodeStatus::Failure,
+        ),
         (
             "sequence_1000_port_read_write",
             {
@@ -52,7 +60,9 @@ fn bench_ticks(c: &mut Criterion) {
             "sequence_1000_script",
             {
                 let mut t = tree_of(&f, "Sequence", N, r#"<Script code="x := x + 1"/>"#);
-                t.blackboard().set_value("x", srdrone_bt::Value::Int(0)).unwrap();
+                t.blackboard()
+                    .set_value("x", srdrone_bt::Value::Int(0))
+                    .unwrap();
                 t
             },
             NodeStatus::Success,
@@ -61,7 +71,9 @@ fn bench_ticks(c: &mut Criterion) {
             "sequence_1000_false_skip_if",
             {
                 let mut t = tree_of(&f, "Sequence", N, r#"<AlwaysSuccess _skipIf="x > 5"/>"#);
-                t.blackboard().set_value("x", srdrone_bt::Value::Int(0)).unwrap();
+                t.blackboard()
+                    .set_value("x", srdrone_bt::Value::Int(0))
+                    .unwrap();
                 t
             },
             NodeStatus::Success,
@@ -99,10 +111,19 @@ fn bench_build(c: &mut Criterion) {
     let mut g = c.benchmark_group("build");
     g.throughput(Throughput::Elements(N as u64 + 1));
     let plain: String = (0..N).map(|_| "<AlwaysSuccess/>").collect();
-    let plain = format!(r#"<root BTCPP_format="4"><BehaviorTree ID="B"><Sequence>{plain}</Sequence></BehaviorTree></root>"#);
-    let ported: String = (0..N).map(|_| r#"<ReadWrite in="{x}" out="{y}"/>"#).collect();
-    let ported = format!(r#"<root BTCPP_format="4"><BehaviorTree ID="B"><Sequence>{ported}</Sequence></BehaviorTree></root>"#);
-    for (name, xml) in [("xml_1000_always_success", &plain), ("xml_1000_two_ports", &ported)] {
+    let plain = format!(
+        r#"<root BTCPP_format="4"><BehaviorTree ID="B"><Sequence>{plain}</Sequence></BehaviorTree></root>"#
+    );
+    let ported: String = (0..N)
+        .map(|_| r#"<ReadWrite in="{x}" out="{y}"/>"#)
+        .collect();
+    let ported = format!(
+        r#"<root BTCPP_format="4"><BehaviorTree ID="B"><Sequence>{ported}</Sequence></BehaviorTree></root>"#
+    );
+    for (name, xml) in [
+        ("xml_1000_always_success", &plain),
+        ("xml_1000_two_ports", &ported),
+    ] {
         g.bench_function(BenchmarkId::new("parse_and_build", name), |b| {
             b.iter(|| f.build_from_text(xml).unwrap())
         });
