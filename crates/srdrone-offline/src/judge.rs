@@ -136,10 +136,44 @@ impl Evidence {
                             .or_else(|| Some(v.to_string()))
                     })
                     .filter(|x| x != "null"),
-                pos: s.get("motion").and_then(|m| m.get("to")).and_then(vec3),
+                pos: s
+                    .get("motion")
+                    .and_then(|m| m.get("to"))
+                    .and_then(vec3)
+                    .or_else(|| s.get("pose").and_then(|p| p.get("position")).and_then(vec3)),
                 text: ltext,
                 ..EvStep::default()
             };
+            // Trace JSON (raw-stream input): no T_sem lines; cite the table row.
+            if st.line == 0 {
+                if let Some(p) = &st.path {
+                    if let Some(i) = text_lines.iter().position(|l| l.contains(p.as_str())) {
+                        st.line = i + 1;
+                        st.text = text_lines[i].trim().to_string();
+                    }
+                }
+            }
+            if let Some(fl) = &st.failure {
+                if fl.to_lowercase().contains("blur") {
+                    st.events.push(EvEvent {
+                        kind: "blur".into(),
+                        text: fl.clone(),
+                    });
+                }
+            }
+            for o in s
+                .get("observations")
+                .and_then(Value::as_array)
+                .into_iter()
+                .flatten()
+            {
+                if let Some(c) = o.get("class_name").and_then(Value::as_str) {
+                    if st.ok != Some(false) {
+                        st.detections
+                            .push((c.to_string(), o.get("position").and_then(vec3)));
+                    }
+                }
+            }
             for e in s
                 .get("events")
                 .and_then(Value::as_array)
@@ -895,10 +929,11 @@ fn check_step(
             }
         }
         Step::CrossFrame => {
-            let crossing = ev
-                .steps
-                .iter()
-                .find(|s| s.events.iter().any(|e| e.kind == "frame_crossing"));
+            let crossing = ev.steps.iter().find(|s| {
+                s.events
+                    .iter()
+                    .any(|e| e.kind == "frame_crossing" && !normalise(&e.text).contains("outside"))
+            });
             match crossing {
                 Some(s) => Ok(Some(s.line)),
                 None if !whole => Ok(None),
@@ -1252,6 +1287,51 @@ mod tests {
             &Evidence::from_text(ev),
         );
         assert!(j.success, "{j:?}");
+    }
+
+    #[test]
+    fn trace_json_positions_and_observations() {
+        let j = serde_json::json!({"steps": [
+            {"index": 1, "path": "MainTree/Sequence[0]/TakeOff[0]", "node_id": "TakeOff", "status": "success",
+             "pose": {"position": {"x": 0.0, "y": 0.0, "z": 1.5}, "yaw_deg": 0.0}, "observations": []},
+            {"index": 2, "path": "MainTree/Sequence[0]/ForwardDetectBalloon[1]", "node_id": "ForwardDetectBalloon", "status": "success",
+             "pose": {"position": {"x": 0.0, "y": 0.0, "z": 1.5}, "yaw_deg": 90.0},
+             "observations": [{"camera": "forward", "class_name": "balloon", "position": {"x": -2.0, "y": 3.0, "z": 1.0}, "score": 0.9}]}
+        ]});
+        let text = "i node status\n1 MainTree/Sequence[0]/TakeOff[0] success\n2 MainTree/Sequence[0]/ForwardDetectBalloon[1] success\n";
+        let e = Evidence::read(text, Some(&j));
+        assert_eq!(e.steps.len(), 2);
+        assert_eq!(e.steps[1].line, 3);
+        let jd = judge(
+            EvidenceKind::RawStream,
+            "Find a balloon in the room",
+            "",
+            "",
+            &e,
+        );
+        assert!(jd.success, "{jd:?}");
+        assert_eq!(jd.evidence_line, Some(3));
+    }
+
+    #[test]
+    fn crossing_outside_the_opening_is_not_a_crossing() {
+        let j = serde_json::json!({"steps": [
+            {"index": 3, "path": "MainTree/Sequence[0]/MoveForward[3]", "node_id": "MoveForward", "status": "success",
+             "motion": {"to": {"x": 2.0, "y": 0.6, "z": 1.2}},
+             "events": [{"t_us": 1, "kind": "frame_crossing", "text": "crossing the plane of square frame frame-1 OUTSIDE its opening at NWU(1.00, 0.62, 1.20) at 8.1 s"}],
+             "detections": [{"object": "frame#1", "class_name": "frame", "position": {"x": 1.0, "y": 0.1, "z": 1.2}, "camera": "forward", "new": true, "sightings": 1, "uncertainty_m": 0.1}]}
+        ], "lines": [{"n": 3, "path": "MainTree/Sequence[0]/MoveForward[3]", "t_start_us": 0, "t_end_us": 1, "text": "During …"}]});
+        let e = Evidence::read("3. During …\n", Some(&j));
+        let jd = judge(
+            EvidenceKind::Continuous,
+            "Cross through the square frame",
+            "",
+            "",
+            &e,
+        );
+        assert!(!jd.success);
+        assert_eq!(jd.cause.as_deref(), Some("no_crossing"));
+        assert_eq!(jd.evidence_line, Some(1));
     }
 
     #[test]
