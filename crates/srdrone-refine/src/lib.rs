@@ -5,5 +5,11 @@
 #![deny(missing_docs)]
 
 pub mod experience;
+pub mod run;
+pub mod validators;
 
 pub use experience::{ExperienceBase, ExperienceError};
+pub use run::{
+    run_loop, FlightExecutor, GroundTruth, IterationReport, LoopConfig, LoopContext, LoopError,
+    Mission, RunReport, StopReason, TextEmbedder,
+};
