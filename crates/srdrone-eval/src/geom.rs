@@ -109,7 +109,11 @@ fn dist_aabb(p: Vec3, c: Vec3, half: Vec3) -> f64 {
 
 /// `p` in the local frame of an object at `c` rotated by `yaw_deg`.
 fn to_local(p: Vec3, c: Vec3, yaw_deg: f64) -> Vec3 {
-    (p - c).world_to_body(yaw_deg.to_radians())
+    if yaw_deg == 0.0 {
+        p - c
+    } else {
+        (p - c).world_to_body(yaw_deg.to_radians())
+    }
 }
 
 /// Frame coordinates of `p`: (along the normal, lateral, vertical), relative

@@ -113,6 +113,7 @@ pub fn infer(motion: &Motion, o: &MemoryObject, seg: &[Sample], params: &CmsrPar
     let mut prev_bearing: Option<f64> = None;
     let zone = matches!(o.shape, Some(Shape::NoFlyZone { .. }));
     let top = o.shape.as_ref().map(top_z);
+    let obstacle = is_obstacle(o);
     for (k, s) in seg.iter().enumerate() {
         let d = distance(s.p, o);
         if d < dmin {
@@ -132,7 +133,11 @@ pub fn infer(motion: &Motion, o: &MemoryObject, seg: &[Sample], params: &CmsrPar
                 }
             }
         }
-        if is_obstacle(o) && s.airborne {
+        // The bearing sweep only matters near the obstacle (≤ 3 m).
+        if obstacle
+            && s.airborne
+            && (o.position.x - s.p.x).powi(2) + (o.position.y - s.p.y).powi(2) <= 9.0
+        {
             let b = (o.position.y - s.p.y).atan2(o.position.x - s.p.x);
             if let Some(pb) = prev_bearing {
                 sweep += srdrone_msg::wrap_pi(b - pb);

@@ -132,6 +132,13 @@ pub struct BenchReport {
     pub llm_tokens: u64,
     /// Flights that could not be judged (reasoner error), with the error.
     pub errors: Vec<(String, String)>,
+    /// Critical events (collision, NFZ entry, frame crossing, detection)
+    /// over all flights.
+    pub critical_events: usize,
+    /// Critical events T_sem does not report (must be 0).
+    pub critical_missing: usize,
+    /// Largest T_sem / raw-stream token ratio over the flights, %.
+    pub max_t_sem_percent: f64,
 }
 
 impl BenchReport {
@@ -182,6 +189,12 @@ impl BenchReport {
             self.mean_evidence_tokens,
             self.llm_tokens,
             self.errors.len()
+        ));
+        s.push_str(&format!(
+            "T_sem: {} of {} critical events reported; largest T_sem {:.2} % of the raw stream's tokens\n",
+            self.critical_events - self.critical_missing,
+            self.critical_events,
+            self.max_t_sem_percent
         ));
         s
     }
