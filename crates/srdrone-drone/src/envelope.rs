@@ -208,8 +208,22 @@ impl Envelope {
         for zone in &self.zones {
             let was_inside = zone_contains(zone, from, r);
             for i in 0..=n {
-                let p = from + (to - from) * (i as f64 / n as f64);
+                let mut p = from + (to - from) * (i as f64 / n as f64);
                 if zone_contains(zone, p, r) {
+                    if i > 0 && !was_inside {
+                        // Bisect to the boundary between the last outside
+                        // sample and this one.
+                        let (mut lo, mut hi) = ((i - 1) as f64 / n as f64, i as f64 / n as f64);
+                        for _ in 0..20 {
+                            let mid = 0.5 * (lo + hi);
+                            if zone_contains(zone, from + (to - from) * mid, r) {
+                                hi = mid;
+                            } else {
+                                lo = mid;
+                            }
+                        }
+                        p = from + (to - from) * hi;
+                    }
                     let reason = if was_inside && i == 0 {
                         format!(
                             "would stay in no-fly zone {} (already inside at NWU({:.2}, {:.2}, {:.2}))",
