@@ -241,6 +241,9 @@ fn too_large(len: usize) -> ParseError {
 }
 
 fn roxml(text: &str) -> Result<roxmltree::Document<'_>, ParseError> {
+    // A new document: forget the line table of the previous one (its buffer
+    // may have been freed and this one allocated at the same address).
+    LINE_STARTS.with(|c| c.borrow_mut().2.clear());
     let opts = roxmltree::ParsingOptions {
         allow_dtd: false,
         nodes_limit: (MAX_NODES as u32).saturating_mul(8),
@@ -259,12 +262,38 @@ fn roxml(text: &str) -> Result<roxmltree::Document<'_>, ParseError> {
     })
 }
 
+thread_local! {
+    /// Line-start offsets of the text being parsed, keyed by its address and
+    /// length (roxmltree's `text_pos_at` rescans from the start on every
+    /// call, which made parsing quadratic in the document size).
+    static LINE_STARTS: std::cell::RefCell<(usize, usize, Vec<usize>)> =
+        const { std::cell::RefCell::new((0, 0, Vec::new())) };
+}
+
 fn pos_of(doc: &roxmltree::Document<'_>, offset: usize) -> Pos {
-    let p = doc.text_pos_at(offset);
-    Pos {
-        line: p.row,
-        col: p.col,
-    }
+    let text = doc.input_text();
+    let offset = offset.min(text.len());
+    LINE_STARTS.with(|cell| {
+        let mut c = cell.borrow_mut();
+        let key = (text.as_ptr() as usize, text.len());
+        if (c.0, c.1) != key || c.2.is_empty() {
+            c.2.clear();
+            c.2.push(0);
+            c.2.extend(text.match_indices('\n').map(|(i, _)| i + 1));
+            c.0 = key.0;
+            c.1 = key.1;
+        }
+        let line = c.2.partition_point(|&start| start <= offset);
+        let start = c.2[line - 1];
+        let col = text
+            .get(start..offset)
+            .map(|s| s.chars().count())
+            .unwrap_or(0);
+        Pos {
+            line: line as u32,
+            col: col as u32 + 1,
+        }
+    })
 }
 
 fn node_pos(doc: &roxmltree::Document<'_>, n: roxmltree::Node<'_, '_>) -> Pos {
