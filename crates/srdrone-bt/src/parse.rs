@@ -243,7 +243,7 @@ fn too_large(len: usize) -> ParseError {
 fn roxml(text: &str) -> Result<roxmltree::Document<'_>, ParseError> {
     // A new document: forget the line table of the previous one (its buffer
     // may have been freed and this one allocated at the same address).
-    LINE_STARTS.with(|c| c.borrow_mut().2.clear());
+    LINE_TABLE.with(|c| c.borrow_mut().starts.clear());
     let opts = roxmltree::ParsingOptions {
         allow_dtd: false,
         nodes_limit: (MAX_NODES as u32).saturating_mul(8),
@@ -262,33 +262,55 @@ fn roxml(text: &str) -> Result<roxmltree::Document<'_>, ParseError> {
     })
 }
 
+/// Line-start offsets of the text being parsed (roxmltree's `text_pos_at`
+/// rescans from the start on every call, which made parsing quadratic in the
+/// document size), whether the text is ASCII (columns are then byte
+/// distances), and the last position computed (columns of non-ASCII lines are
+/// counted forward from it).
+#[derive(Default)]
+struct LineTable {
+    key: (usize, usize),
+    starts: Vec<usize>,
+    ascii: bool,
+    last: (usize, usize, usize),
+}
+
 thread_local! {
-    /// Line-start offsets of the text being parsed, keyed by its address and
-    /// length (roxmltree's `text_pos_at` rescans from the start on every
-    /// call, which made parsing quadratic in the document size).
-    static LINE_STARTS: std::cell::RefCell<(usize, usize, Vec<usize>)> =
-        const { std::cell::RefCell::new((0, 0, Vec::new())) };
+    static LINE_TABLE: std::cell::RefCell<LineTable> = std::cell::RefCell::new(LineTable::default());
 }
 
 fn pos_of(doc: &roxmltree::Document<'_>, offset: usize) -> Pos {
     let text = doc.input_text();
-    let offset = offset.min(text.len());
-    LINE_STARTS.with(|cell| {
-        let mut c = cell.borrow_mut();
+    let mut offset = offset.min(text.len());
+    while !text.is_char_boundary(offset) {
+        offset -= 1;
+    }
+    LINE_TABLE.with(|cell| {
+        let mut t = cell.borrow_mut();
         let key = (text.as_ptr() as usize, text.len());
-        if (c.0, c.1) != key || c.2.is_empty() {
-            c.2.clear();
-            c.2.push(0);
-            c.2.extend(text.match_indices('\n').map(|(i, _)| i + 1));
-            c.0 = key.0;
-            c.1 = key.1;
+        if t.key != key || t.starts.is_empty() {
+            t.starts.clear();
+            t.starts.push(0);
+            t.starts
+                .extend(text.match_indices('\n').map(|(i, _)| i + 1));
+            t.ascii = text.is_ascii();
+            t.key = key;
+            t.last = (0, 0, 0);
         }
-        let line = c.2.partition_point(|&start| start <= offset);
-        let start = c.2[line - 1];
-        let col = text
-            .get(start..offset)
-            .map(|s| s.chars().count())
-            .unwrap_or(0);
+        let line = t.starts.partition_point(|&start| start <= offset);
+        let start = t.starts[line - 1];
+        let col = if t.ascii {
+            offset - start
+        } else {
+            let (l_line, l_off, l_col) = t.last;
+            let col = if l_line == line && l_off <= offset {
+                l_col + text[l_off..offset].chars().count()
+            } else {
+                text[start..offset].chars().count()
+            };
+            t.last = (line, offset, col);
+            col
+        };
         Pos {
             line: line as u32,
             col: col as u32 + 1,
