@@ -16,17 +16,21 @@ const WORDS: &str = "the drone takes off from the landing pad, climbs to twenty 
     where the operator waits with a tablet and a spare set of propellers for the next \
     mission planned after lunch today";
 
-/// The longest word prefix of `WORDS` that tokenizes to exactly `n` tokens.
+/// A sentence of exactly `n` tokens: the longest word prefix of `WORDS`
+/// with at most `n` tokens, padded with one-token words `a`.
 fn sentence_of(embedder: &Embedder, n: usize) -> String {
+    let count = |s: &str| embedder.tokenize(&[s]).unwrap()[0].len();
     let words: Vec<&str> = WORDS.split_whitespace().collect();
-    for k in (1..=words.len()).rev() {
-        let s = words[..k].join(" ");
-        let len = embedder.tokenize(&[&s]).unwrap()[0].len();
-        if len == n {
-            return s;
-        }
+    let mut s = (1..=words.len())
+        .rev()
+        .map(|k| words[..k].join(" "))
+        .find(|s| count(s) <= n)
+        .expect("first word fits");
+    while count(&s) < n {
+        s.push_str(" a");
     }
-    panic!("no prefix of the text has exactly {n} tokens");
+    assert_eq!(count(&s), n, "sentence of {n} tokens");
+    s
 }
 
 fn bench(c: &mut Criterion) {
