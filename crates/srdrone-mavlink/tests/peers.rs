@@ -1,0 +1,102 @@
+//! Peers written elsewhere fly the simulator's MAVLink endpoint: pymavlink
+//! 2.4.50 with raw messages and MAVSDK 4.1.0 (Action / Offboard /
+//! Telemetry). They run from `.venv-mavlink/` (scripts/setup-mavlink-peers.sh);
+//! without it the tests print a notice and skip, unless
+//! `SRDRONE_REQUIRE_PEERS=1`, where they fail.
+
+mod common;
+
+use std::path::PathBuf;
+use std::process::{Command, Stdio};
+use std::time::{Duration, Instant};
+
+fn repo_root() -> PathBuf {
+    PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../..")
+}
+
+/// The venv's python, or `None` (skip) — panics when peers are required.
+pub fn peer_python() -> Option<PathBuf> {
+    let py = std::env::var_os("SRDRONE_PEERS_PYTHON")
+        .map(PathBuf::from)
+        .unwrap_or_else(|| repo_root().join(".venv-mavlink/bin/python"));
+    if py.exists() {
+        return Some(py);
+    }
+    if std::env::var("SRDRONE_REQUIRE_PEERS").as_deref() == Ok("1") {
+        panic!(
+            "SRDRONE_REQUIRE_PEERS=1 but {} is missing: run scripts/setup-mavlink-peers.sh",
+            py.display()
+        );
+    }
+    eprintln!(
+        "SKIP: MAVLink peer test: {} not found (run scripts/setup-mavlink-peers.sh)",
+        py.display()
+    );
+    None
+}
+
+/// Runs a peer script against `port` with a wall-clock bound; returns its output.
+fn run_peer(py: &PathBuf, script: &str, port: u16, limit: Duration) -> (bool, String) {
+    let path = PathBuf::from(env!("CARGO_MANIFEST_DIR"))
+        .join("tests/peers")
+        .join(script);
+    let mut child = Command::new(py)
+        .arg(&path)
+        .arg(port.to_string())
+        .stdout(Stdio::piped())
+        .stderr(Stdio::piped())
+        .spawn()
+        .expect("spawn python");
+    let start = Instant::now();
+    loop {
+        match child.try_wait().unwrap() {
+            Some(_) => break,
+            None if start.elapsed() > limit => {
+                let _ = child.kill();
+                break;
+            }
+            None => std::thread::sleep(Duration::from_millis(100)),
+        }
+    }
+    let out = child.wait_with_output().unwrap();
+    let text = format!(
+        "{}\n{}",
+        String::from_utf8_lossy(&out.stdout),
+        String::from_utf8_lossy(&out.stderr)
+    );
+    (out.status.success(), text)
+}
+
+#[test]
+fn pymavlink_flies_the_simulator() {
+    let Some(py) = peer_python() else { return };
+    let served = common::serve(common::empty_sim(), 1.0);
+    let (ok, out) = run_peer(
+        &py,
+        "pymavlink_fly.py",
+        served.port,
+        Duration::from_secs(90),
+    );
+    println!("{out}");
+    assert!(
+        ok && out.contains("OK pymavlink"),
+        "pymavlink peer failed:\n{out}"
+    );
+    assert!(out.contains("offboard without stream refused"), "{out}");
+    let report = served.stop();
+    assert!(report.setpoints > 20 && !report.crashed, "{report:?}");
+}
+
+#[test]
+fn mavsdk_flies_the_simulator() {
+    let Some(py) = peer_python() else { return };
+    let served = common::serve(common::empty_sim(), 1.0);
+    let (ok, out) = run_peer(&py, "mavsdk_fly.py", served.port, Duration::from_secs(100));
+    println!("{out}");
+    assert!(
+        ok && out.contains("OK mavsdk"),
+        "MAVSDK peer failed:\n{out}"
+    );
+    let report = served.stop();
+    assert!(report.setpoints > 20 && !report.crashed, "{report:?}");
+}
