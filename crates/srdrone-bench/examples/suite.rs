@@ -1,0 +1,114 @@
+//! Runs the offline suite (or builds the frozen experience base) without
+//! the whole CLI: the timed run documented in the README.
+//!
+//! ```text
+//! cargo run --release -p srdrone-bench --example suite -- [--build] [--out DIR] [--trials N] [--jobs N]
+//! ```
+
+use std::path::{Path, PathBuf};
+use std::time::Instant;
+
+use srdrone_bench::{
+    build_experience, load_tasks, run_suite, write_report, Method, ReportMeta, SuiteSpec,
+};
+
+fn main() {
+    let mut args = std::env::args().skip(1);
+    let mut out = PathBuf::from("bench-out");
+    let mut trials = 10u32;
+    let mut jobs = 2usize;
+    let mut build = false;
+    let mut paths = true;
+    while let Some(a) = args.next() {
+        match a.as_str() {
+            "--out" => out = args.next().map(PathBuf::from).unwrap_or(out),
+            "--trials" => trials = args.next().and_then(|s| s.parse().ok()).unwrap_or(trials),
+            "--jobs" => jobs = args.next().and_then(|s| s.parse().ok()).unwrap_or(jobs),
+            "--build" => build = true,
+            "--no-paths" => paths = false,
+            other => {
+                eprintln!("unknown argument {other}");
+                std::process::exit(2);
+            }
+        }
+    }
+    let root = Path::new(env!("CARGO_MANIFEST_DIR")).join("../..");
+    let profiles = root.join("profiles");
+    let reasoner = srdrone_offline::OfflineReasoner::new();
+    let export = root.join("data/bench/experience.jsonl");
+    if build {
+        let train = load_tasks(&root.join("tasks/train"), None, Some(&profiles)).expect("train");
+        let t = Instant::now();
+        let o = build_experience(
+            &train,
+            &reasoner,
+            1000,
+            &root.join("tasks/train/plans"),
+            &export,
+        )
+        .expect("build");
+        println!(
+            "{} training tasks, {} gold plans, {} experiences -> {} in {:.1} s",
+            o.tasks,
+            o.gold,
+            o.experiences,
+            o.export.display(),
+            t.elapsed().as_secs_f64()
+        );
+        return;
+    }
+    let tasks = load_tasks(&root.join("tasks"), None, Some(&profiles)).expect("tasks");
+    let exp = std::fs::read(&export).ok();
+    let spec = SuiteSpec {
+        trials,
+        jobs,
+        ..SuiteSpec::default()
+    };
+    let t = Instant::now();
+    let o = run_suite(
+        &spec,
+        &tasks,
+        &reasoner,
+        exp.as_deref(),
+        &out,
+        &|_, _, _| {},
+    )
+    .expect("suite");
+    let suite_s = t.elapsed().as_secs_f64();
+    let meta = ReportMeta {
+        model: srdrone_offline::MODEL_NAME.into(),
+        offline: true,
+        seeds: (0..trials as u64).collect(),
+        methods: Method::ALL.to_vec(),
+        tasks: tasks.iter().map(|t| t.task.id.clone()).collect(),
+        max_refinements: spec.max_refinements,
+        commit: None,
+        recording: None,
+        experience: exp.as_ref().map(|_| export.clone()),
+        command: std::env::args().collect::<Vec<_>>().join(" "),
+        wall_s: suite_s,
+        jobs,
+    };
+    let files = write_report(&out, &o.results, &tasks, &meta, None, paths).expect("report");
+    println!(
+        "{} episodes run ({} resumed) in {suite_s:.1} s on {jobs} threads; report {}",
+        o.ran,
+        o.resumed,
+        files.markdown.display()
+    );
+    for s in srdrone_bench::report::summaries(&o.results, &meta) {
+        let cells: Vec<String> =
+            s.sr.values()
+                .map(|r| format!("{:.1}", r.rate * 100.0))
+                .collect();
+        println!(
+            "{:<45} {:?} all {:.1}",
+            srdrone_bench::report::label(s.method, true),
+            cells,
+            s.overall.rate * 100.0
+        );
+    }
+    for e in &o.errors {
+        eprintln!("error: {e}");
+    }
+}
