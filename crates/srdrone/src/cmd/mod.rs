@@ -3,6 +3,7 @@
 
 pub mod bench;
 pub mod bt;
+pub mod common;
 pub mod demo;
 pub mod embed;
 pub mod eval;

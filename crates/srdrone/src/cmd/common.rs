@@ -1,0 +1,273 @@
+//! Pieces shared by the commands that run the refinement loop: the
+//! reasoner from a spec string, the simulator as a `FlightExecutor`, the
+//! mission of a task, the embedder for retrieval, and the run report.
+
+use std::path::{Path, PathBuf};
+
+use anyhow::Context;
+use srdrone_drone::{EnvelopeMode, ExecOptions, Profile};
+use srdrone_msg::{FlightLog, Task};
+use srdrone_reason::{from_spec, resolve_spec, Reasoner, SpecContext};
+use srdrone_refine::{FlightExecutor, Mission, RunReport, TextEmbedder};
+
+/// The repository's `profiles/` directory, when run from a checkout.
+pub fn profiles_dir() -> Option<PathBuf> {
+    let cands = [
+        PathBuf::from("profiles"),
+        PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../../profiles"),
+    ];
+    cands.into_iter().find(|p| p.is_dir())
+}
+
+/// The repository's `tasks/` directory, when run from a checkout.
+pub fn tasks_dir() -> Option<PathBuf> {
+    let cands = [
+        PathBuf::from("tasks"),
+        PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../../tasks"),
+    ];
+    cands.into_iter().find(|p| p.is_dir())
+}
+
+/// Builds the reasoner named by `--llm` (or `SRDRONE_LLM`, else `offline`).
+pub fn reasoner(flag: Option<&str>, record: Option<&Path>) -> anyhow::Result<Box<dyn Reasoner>> {
+    let ctx = SpecContext {
+        offline: Some(srdrone_offline::OfflineReasoner::factory()),
+        record: record.map(Path::to_path_buf),
+        ..SpecContext::default()
+    };
+    let spec = resolve_spec(flag, &ctx);
+    from_spec(&spec, &ctx).with_context(|| format!("building the reasoner for --llm {spec}"))
+}
+
+/// The scene kind of a task: the classes of its known and hidden objects.
+pub fn scene_kind(task: &Task) -> String {
+    let mut kinds: Vec<&str> = task
+        .briefing
+        .objects
+        .iter()
+        .map(|o| o.shape.class_name())
+        .chain(task.hidden.iter().map(|h| h.object.shape.class_name()))
+        .collect();
+    kinds.sort_unstable();
+    kinds.dedup();
+    if kinds.is_empty() {
+        "open_room".into()
+    } else {
+        kinds.join(",")
+    }
+}
+
+/// The profile of a task.
+pub fn profile_of(task: &Task) -> anyhow::Result<Profile> {
+    Profile::resolve(&task.profile, profiles_dir().as_deref())
+        .with_context(|| format!("loading hardware profile `{}`", task.profile))
+}
+
+/// The loop's mission for a task.
+pub fn mission_of(task: &Task) -> anyhow::Result<Mission> {
+    let profile = profile_of(task)?;
+    Ok(Mission {
+        task_id: Some(task.id.clone()),
+        instruction: task.instruction.clone(),
+        briefing: srdrone_eval::evaluator::briefing_text(&task.briefing),
+        scene_kind: scene_kind(task),
+        profile: profile.name.clone(),
+        manifest: srdrone_drone::profile_manifest(&profile),
+    })
+}
+
+/// The simulator as the loop's executor: every iteration flies the same
+/// task and seed, so refinements face the same world.
+pub struct SimExecutor {
+    /// The task.
+    pub task: Task,
+    /// Executor options (seed, envelope, profile).
+    pub opts: ExecOptions,
+}
+
+impl SimExecutor {
+    /// An executor for `task` with `seed` (monitor envelope, as the benchmark).
+    pub fn new(task: Task, seed: u64, envelope: EnvelopeMode) -> anyhow::Result<Self> {
+        let profile = profile_of(&task)?;
+        Ok(SimExecutor {
+            task,
+            opts: ExecOptions {
+                seed,
+                envelope,
+                profile: Some(profile),
+                profiles_dir: profiles_dir(),
+                ..ExecOptions::default()
+            },
+        })
+    }
+}
+
+impl FlightExecutor for SimExecutor {
+    fn fly(&mut self, plan_xml: &str, _iteration: u32) -> Result<FlightLog, String> {
+        srdrone_drone::fly(&self.task, plan_xml, &self.opts).map_err(|e| e.to_string())
+    }
+}
+
+/// all-mpnet-base-v2 for experience retrieval, when provisioned.
+pub struct MpnetEmbedder(pub srdrone_embed::Embedder);
+
+impl TextEmbedder for MpnetEmbedder {
+    fn model_id(&self) -> String {
+        "all-mpnet-base-v2".into()
+    }
+    fn embed(&self, text: &str) -> Result<Vec<f32>, String> {
+        self.0.embed_one(text).map_err(|e| e.to_string())
+    }
+}
+
+/// Loads the retrieval embedder, or explains how to provision it.
+pub fn embedder(quiet: bool) -> Option<MpnetEmbedder> {
+    use srdrone_embed::ModelKind;
+    match srdrone_embed::Embedder::load_default(ModelKind::Mpnet) {
+        Ok(e) => Some(MpnetEmbedder(e)),
+        Err(e) => {
+            if !quiet {
+                eprintln!(
+                    "warning: all-mpnet-base-v2 is not available ({e}); retrieving experiences with BM25. \
+                     Provision it with `srdrone models fetch mpnet` (or scripts/provision-models.sh)."
+                );
+            }
+            None
+        }
+    }
+}
+
+/// Writes the flight logs and pictures of every iteration under `out`, and
+/// the run report as JSON and HTML. Returns the HTML report's path.
+pub fn write_run(out: &Path, report: &RunReport) -> anyhow::Result<PathBuf> {
+    std::fs::create_dir_all(out).with_context(|| format!("creating {}", out.display()))?;
+    for it in &report.iterations {
+        let dir = out.join(format!("iter-{}", it.iteration));
+        std::fs::create_dir_all(&dir)?;
+        std::fs::write(dir.join("plan.xml"), &it.plan_xml)?;
+        std::fs::write(dir.join("evidence.txt"), &it.evidence)?;
+        if let Some(log) = &it.log {
+            let f = std::fs::File::create(dir.join("flight.jsonl"))?;
+            log.write_jsonl(std::io::BufWriter::new(f))?;
+            if let Err(e) = srdrone_viz::write_pictures(log, &dir, "flight") {
+                eprintln!("warning: pictures of iteration {}: {e}", it.iteration);
+            }
+        }
+    }
+    std::fs::write(
+        out.join("report.json"),
+        serde_json::to_string_pretty(report)?,
+    )?;
+    let html = out.join("report.html");
+    std::fs::write(&html, render_html(report))?;
+    Ok(html)
+}
+
+fn esc(s: &str) -> String {
+    s.replace('&', "&amp;")
+        .replace('<', "&lt;")
+        .replace('>', "&gt;")
+        .replace('"', "&quot;")
+}
+
+/// A self-contained HTML report of one run.
+pub fn render_html(r: &RunReport) -> String {
+    let mut h = String::new();
+    h.push_str("<!DOCTYPE html><html><head><meta charset=\"utf-8\"><title>srdrone run ");
+    h.push_str(&esc(&r.run_id));
+    h.push_str("</title><style>body{font-family:sans-serif;max-width:1100px;margin:auto}pre{background:#f4f4f4;padding:8px;overflow-x:auto;font-size:12px}.ok{color:#087f23}.bad{color:#b00020}img{max-width:49%}</style></head><body>");
+    h.push_str(&format!(
+        "<h1>srdrone run <code>{}</code></h1><p><b>Instruction:</b> {}</p><p><b>Reasoner:</b> {} &middot; <b>Task:</b> {} &middot; <b>Stop:</b> {:?} {}</p>",
+        esc(&r.run_id),
+        esc(&r.instruction),
+        esc(&r.reasoner),
+        esc(r.task_id.as_deref().unwrap_or("-")),
+        r.stop,
+        esc(&r.stop_detail)
+    ));
+    let ok = r.success();
+    h.push_str(&format!(
+        "<p><b>Oracle on the delivered flight:</b> <span class=\"{}\">{}</span> &middot; iterations: {} &middot; loop overhead {:.1} ms</p>",
+        if ok { "ok" } else { "bad" },
+        match r.final_oracle() {
+            Some(o) => esc(&format!("{} — {}", if o.success { "success" } else { "failure" }, o.reason)),
+            None => "not checked".into(),
+        },
+        r.iterations.len(),
+        r.overhead_ms
+    ));
+    if !r.retrieved.is_empty() {
+        h.push_str("<h2>Retrieved experiences</h2><ul>");
+        for e in &r.retrieved {
+            h.push_str(&format!(
+                "<li>[{}] {} — {} <i>({}, similarity {:.3})</i></li>",
+                e.layer.as_str(),
+                esc(&e.operation),
+                esc(&e.rationale),
+                esc(&e.task),
+                e.similarity.unwrap_or(0.0)
+            ));
+        }
+        h.push_str("</ul>");
+    }
+    for it in &r.iterations {
+        h.push_str(&format!("<h2>Iteration {}</h2>", it.iteration));
+        h.push_str(&format!(
+            "<img src=\"iter-{0}/flight-top.svg\" alt=\"top view\"><img src=\"iter-{0}/flight-side.svg\" alt=\"side view\">",
+            it.iteration
+        ));
+        if !it.diff.is_empty() {
+            h.push_str("<h3>Tree diff from the previous plan</h3><pre>");
+            h.push_str(&esc(&it.diff.join("\n")));
+            h.push_str("</pre>");
+        }
+        h.push_str("<h3>Plan</h3><pre>");
+        h.push_str(&esc(&it.plan_xml));
+        h.push_str("</pre><h3>Evaluator evidence (T<sub>sem</sub>)</h3><pre>");
+        h.push_str(&esc(&it.evidence));
+        h.push_str("</pre>");
+        h.push_str(&format!(
+            "<p><b>Verdict:</b> <span class=\"{}\">{}</span> — {} (failing node: {}, layer: {}, confidence {:.2})</p>",
+            if it.verdict.success { "ok" } else { "bad" },
+            if it.verdict.success { "success" } else { "failure" },
+            esc(&it.verdict.explanation),
+            esc(it.verdict.failing_node.as_deref().unwrap_or("none")),
+            it.verdict.layer.map(|l| l.as_str()).unwrap_or("-"),
+            it.verdict.confidence
+        ));
+        if let Some(o) = &it.oracle {
+            h.push_str(&format!(
+                "<p><b>Oracle (ground truth, not shown to the reasoner):</b> {} — {}</p>",
+                if o.success { "success" } else { "failure" },
+                esc(&o.reason)
+            ));
+        }
+        if let Some(f) = &it.flaws {
+            h.push_str("<h3>Hierarchical analysis</h3><ul>");
+            for x in &f.items {
+                h.push_str(&format!(
+                    "<li>[{}] {} <code>{}</code></li>",
+                    x.layer.as_str(),
+                    esc(&x.description),
+                    esc(x.node_path.as_deref().unwrap_or(""))
+                ));
+            }
+            h.push_str("</ul>");
+        }
+        if let Some(m) = &it.modification {
+            h.push_str("<h3>Experiences added ⟨layer, OPERATION, RATIONALE⟩ and edits</h3><ul>");
+            for e in &m.experiences {
+                h.push_str(&format!(
+                    "<li>[{}] <b>{}</b> — {}<pre>{}</pre></li>",
+                    e.layer.as_str(),
+                    esc(&e.operation),
+                    esc(&e.rationale),
+                    esc(&serde_json::to_string_pretty(&e.edits).unwrap_or_default())
+                ));
+            }
+            h.push_str("</ul>");
+        }
+    }
+    h.push_str("</body></html>\n");
+    h
+}
