@@ -6,4 +6,5 @@ mod embed_cli;
 mod eval_cli;
 mod exec_cli;
 mod mavlink_cli;
+mod profile_cli;
 mod util;

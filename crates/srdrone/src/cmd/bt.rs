@@ -37,6 +37,10 @@ enum Command {
         /// accepted too.
         #[arg(long)]
         nodes: Option<PathBuf>,
+        /// Hardware profile (name under profiles/ or a file): its node set
+        /// and port ranges are the manifest (the action space).
+        #[arg(long)]
+        profile: Option<String>,
         /// Print one JSON object.
         #[arg(long)]
         json: bool,
@@ -73,6 +77,11 @@ enum Command {
         /// JSON manifest of application nodes to include.
         #[arg(long)]
         nodes: Option<PathBuf>,
+        /// Hardware profile (name under profiles/ or a file): export its
+        /// action space (built-ins plus the drone nodes it provides, with
+        /// port ranges).
+        #[arg(long)]
+        profile: Option<String>,
     },
     /// Run a tree of built-in nodes on a virtual clock.
     Run {
@@ -127,7 +136,15 @@ enum Tick {
 /// Runs `srdrone bt`.
 pub fn run(args: Args) -> Result<ExitCode> {
     match args.command {
-        Command::Validate { file, nodes, json } => cmd_validate(&file, nodes.as_deref(), json),
+        Command::Validate {
+            file,
+            nodes,
+            profile,
+            json,
+        } => {
+            PROFILE.with(|p| *p.borrow_mut() = profile);
+            cmd_validate(&file, nodes.as_deref(), json)
+        }
         Command::Fmt {
             file,
             check,
@@ -135,7 +152,14 @@ pub fn run(args: Args) -> Result<ExitCode> {
             json,
         } => cmd_fmt(&file, check, write, json),
         Command::Diff { a, b, json } => cmd_diff(&a, &b, json),
-        Command::Nodes { format, nodes } => cmd_nodes(format, nodes.as_deref()),
+        Command::Nodes {
+            format,
+            nodes,
+            profile,
+        } => {
+            PROFILE.with(|p| *p.borrow_mut() = profile);
+            cmd_nodes(format, nodes.as_deref())
+        }
         Command::Run {
             file,
             tree,
@@ -170,10 +194,22 @@ fn bad_input(json: bool, msg: &str) -> Result<ExitCode> {
     Ok(ExitCode::from(2))
 }
 
+thread_local! {
+    /// The `--profile` of the running subcommand, if any.
+    static PROFILE: std::cell::RefCell<Option<String>> = const { std::cell::RefCell::new(None) };
+}
+
 /// Built-in models plus the manifest at `path`, if any (its nodes replace
 /// built-ins with the same ID).
 fn load_manifest(path: Option<&Path>) -> Result<Manifest> {
-    let mut m = Factory::new().manifest();
+    let profile = PROFILE.with(|p| p.borrow().clone());
+    let mut m = match profile {
+        Some(spec) => {
+            srdrone_drone::manifest_for_profile(&spec, super::common::profiles_dir().as_deref())
+                .with_context(|| format!("loading hardware profile `{spec}`"))?
+        }
+        None => Factory::new().manifest(),
+    };
     if let Some(p) = path {
         let text =
             std::fs::read_to_string(p).with_context(|| format!("cannot read {}", p.display()))?;
