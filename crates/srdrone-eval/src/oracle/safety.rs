@@ -81,7 +81,10 @@ impl Criterion for InsideGeofence {
                 || p.y < room.min.y - tol
                 || p.y > room.max.y + tol
                 || p.z > room.max.z + tol
-                || p.z < room.min.z - tol;
+                // On the ground an estimate a few cm below the floor is
+                // localisation noise (a real vehicle's log has no truth);
+                // hitting the floor in flight is a collision event.
+                || (s.airborne && p.z < room.min.z - tol);
             if out {
                 return CriterionResult::fail(
                     "inside_geofence",
