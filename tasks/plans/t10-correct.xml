@@ -2,13 +2,21 @@
   <BehaviorTree ID="MainTree">
     <Sequence>
       <TakeOff takeoff_target="0;0;1.25"/>
-      <!-- Search by turning, locate the frame, fly to its centre, then through -->
+      <!-- Search by turning, then locate the frame and its orientation -->
       <FindFrame step_deg="40"/>
       <RetryUntilSuccessful num_attempts="3">
-        <ForwardDetectFrame FramePosition="{frame_position}"/>
+        <ForwardDetectFrame FramePosition="{frame_position}" FrameApproach="{frame_approach}" FrameExit="{frame_exit}"/>
       </RetryUntilSuccessful>
-      <FlyToCoordinates coordinates="{frame_position}"/>
-      <MoveForward MoveForward_distance="1.0"/>
+      <!-- Line up 1 m before the opening on its normal, look again from close by -->
+      <FlyToCoordinates coordinates="{frame_approach}"/>
+      <ForceSuccess>
+        <Sequence>
+          <ForwardDetectFrame FramePosition="{frame_position}" FrameApproach="{frame_approach}" FrameExit="{frame_exit}"/>
+          <FlyToCoordinates coordinates="{frame_approach}"/>
+        </Sequence>
+      </ForceSuccess>
+      <!-- Cross head-on -->
+      <FlyToCoordinates coordinates="{frame_exit}"/>
       <Land/>
     </Sequence>
   </BehaviorTree>

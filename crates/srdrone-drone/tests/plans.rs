@@ -1,7 +1,6 @@
 //! The reference plans under `tasks/plans/`: every correct plan passes its
 //! task oracle on at least 9 of 10 seeds; every flawed plan is rejected on
-//! at least 8 of 10 seeds, by the criterion its flaw names. (Exception:
-//! T10's correct plan, see below.)
+//! at least 8 of 10 seeds, by the criterion its flaw names.
 
 mod common;
 
@@ -76,17 +75,9 @@ fn reference_plans_pass_and_flawed_plans_fail_for_the_right_reason() {
                 details.push(format!("seed {seed}: {}", v.reason));
             }
         }
-        // Known limitation (see the README): T10's frame has a random yaw
-        // and the simulated detector reports no orientation, so a plan
-        // cannot choose an approach along the frame's normal; crossing
-        // obliquely hits a bar about half the time.
-        let need = if correct && name.starts_with("t10-") {
-            3
-        } else if correct {
-            9
-        } else {
-            8
-        };
+        // T10's frame has a random yaw: its correct plan lines up on the
+        // normal that ForwardDetectFrame estimates (FrameApproach/FrameExit).
+        let need = if correct { 9 } else { 8 };
         if good < need {
             problems.push(format!("{name}: {good}/10 ({})", details.join(" | ")));
         }

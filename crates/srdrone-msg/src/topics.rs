@@ -197,6 +197,11 @@ pub struct Detection {
     pub position: Vec3,
     /// Estimated range from the camera, m.
     pub range_m: f64,
+    /// Estimated heading of the object's normal, degrees, for objects with
+    /// an orientation (a square frame's opening normal, from the perspective
+    /// of its outline); defined modulo 180°. `None` when unknown.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub yaw_deg: Option<f64>,
 }
 
 /// All detections of one camera frame (topic `detections`).

@@ -151,6 +151,12 @@ pub fn capture(
                     ],
                     position: pose.origin + noisy * range,
                     range_m: range,
+                    // The outline's perspective gives the normal up to 180°;
+                    // the error grows with the viewing angle and range.
+                    yaw_deg: t.yaw_deg.map(|y| {
+                        let e = params.bearing_sigma_deg * (2.0 + d) * normal(rng);
+                        srdrone_msg::wrap_180(y + e)
+                    }),
                 },
             });
         }
@@ -195,6 +201,7 @@ pub fn capture(
                         ],
                         position: pose.origin + dir * depth,
                         range_m: depth,
+                        yaw_deg: None,
                     },
                 });
             }

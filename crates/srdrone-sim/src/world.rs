@@ -287,6 +287,8 @@ pub struct Target {
     pub point: Vec3,
     /// Characteristic size for the apparent-size model, m.
     pub size_m: f64,
+    /// Heading of the object's normal, degrees, for oriented objects (frames).
+    pub yaw_deg: Option<f64>,
 }
 
 /// What the swept sphere touched first.
@@ -387,6 +389,7 @@ impl World {
                         class_name: "balloon",
                         point: *center,
                         size_m: 2.0 * radius,
+                        yaw_deg: None,
                     });
                 }
                 Shape::Frame {
@@ -441,6 +444,7 @@ impl World {
                         class_name: "frame",
                         point: *center,
                         size_m: opening + 2.0 * bar,
+                        yaw_deg: Some(*yaw_deg),
                     });
                 }
                 Shape::LandingMark { center, size } => {
@@ -455,6 +459,7 @@ impl World {
                         class_name: "landing_mark",
                         point: *center,
                         size_m: *size,
+                        yaw_deg: None,
                     });
                 }
                 Shape::Cylinder {
@@ -479,6 +484,7 @@ impl World {
                         class_name: "cylinder",
                         point: *center + Vec3::new(0.0, 0.0, height / 2.0),
                         size_m: (2.0 * radius).max(height.min(2.0 * radius * 2.0)),
+                        yaw_deg: None,
                     });
                 }
                 Shape::Box {
@@ -511,6 +517,7 @@ impl World {
                         class_name: "box",
                         point: *center,
                         size_m: size.x.max(size.y).min(size.z.max(size.x.min(size.y))),
+                        yaw_deg: None,
                     });
                 }
                 Shape::NoFlyZone {

@@ -27,6 +27,17 @@ pub fn window_port(default_s: f64) -> PortDecl {
         .default_value(format!("{default_s}"))
 }
 
+/// Output port of `ForwardDetectFrame`: a point before the opening on the
+/// drone's side, on the frame's normal.
+pub const APPROACH_PORT: &str = "FrameApproach";
+/// Output port of `ForwardDetectFrame`: a point past the opening, on the
+/// frame's normal.
+pub const EXIT_PORT: &str = "FrameExit";
+/// Distance of the approach point before the opening, m.
+pub const APPROACH_M: f64 = 1.0;
+/// Distance of the exit point past the opening, m.
+pub const EXIT_M: f64 = 1.0;
+
 /// The class port.
 pub fn class_port(default: Option<&str>) -> PortDecl {
     let p = PortDecl::input::<String>(CLASS_PORT)
@@ -185,6 +196,34 @@ impl Detector {
                 set_pos(ctx, position)?;
             }
             Outputs::Obj3D { data, position } => {
+                // Oriented objects (frames): points on the opening's normal,
+                // before it on the drone's side and past it.
+                let yaws: Vec<f64> = near.iter().filter_map(|d| d.yaw_deg).collect();
+                if !yaws.is_empty() {
+                    // Average axes (mod 180°) by doubling the angles.
+                    let (sx, sy) = yaws.iter().fold((0.0, 0.0), |(x, y), a| {
+                        let r = (2.0 * a).to_radians();
+                        (x + r.cos(), y + r.sin())
+                    });
+                    let axis = sy.atan2(sx) / 2.0;
+                    let mut nrm = Vec3::new(axis.cos(), axis.sin(), 0.0);
+                    let here = act.d.position();
+                    if (here - mean).dot(nrm) > 0.0 {
+                        nrm = -nrm;
+                    }
+                    // `nrm` now points from the drone's side through the opening.
+                    let approach = mean - nrm * APPROACH_M;
+                    let exit = mean + nrm * EXIT_M;
+                    act.note(
+                        "normal_yaw_deg",
+                        format!("{:.1}", nrm.y.atan2(nrm.x).to_degrees()),
+                    );
+                    for (port, p) in [(APPROACH_PORT, approach), (EXIT_PORT, exit)] {
+                        if ctx.has_input(port) {
+                            ctx.set_output(port, Position3D::from(p))?;
+                        }
+                    }
+                }
                 if ctx.has_input(data) {
                     ctx.set_output(
                         data,

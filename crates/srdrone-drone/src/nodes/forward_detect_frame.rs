@@ -24,6 +24,24 @@ pub fn decl() -> NodeDecl {
                 .unit("m")
                 .format("x;y;z"),
         )
+        .port(
+            PortDecl::output::<Position3D>(super::detect::APPROACH_PORT)
+                .description(
+                    "A point 1 m before the opening on the frame's normal, on the drone's side \
+                     (e.g. {frame_approach}): fly here first to cross the frame head-on",
+                )
+                .unit("m")
+                .format("x;y;z"),
+        )
+        .port(
+            PortDecl::output::<Position3D>(super::detect::EXIT_PORT)
+                .description(
+                    "A point 1 m past the opening on the frame's normal (e.g. {frame_exit}): fly \
+                     here from the approach point to cross",
+                )
+                .unit("m")
+                .format("x;y;z"),
+        )
         .port(window_port(1.0))
 }
 
