@@ -1084,6 +1084,56 @@ impl<'a> Builder<'a> {
             .map(|p| p.name.clone())
             .or_else(|| first_input(m))
             .unwrap_or_else(|| "coordinates".into());
+        // A detector that estimates the opening's normal gives points before
+        // and past the opening: line up on the normal and cross head-on.
+        let oriented = self
+            .m
+            .node("ForwardDetectFrame")
+            .filter(|d| d.port("FrameApproach").is_some() && d.port("FrameExit").is_some())
+            .cloned();
+        if let Some(det) = oriented {
+            let approach = format!("{{frame_{}}}", snake("FrameApproach"));
+            let exit = format!("{{frame_{}}}", snake("FrameExit"));
+            self.push(
+                node("FlyToCoordinates", &[(port.as_str(), approach.clone())]),
+                format!("Line up 1 m before the opening on the frame's normal {approach}"),
+            );
+            let mut again = XmlNode::new(det.id.clone());
+            for p in &det.ports {
+                if matches!(p.direction, PortDirection::Output | PortDirection::InOut) {
+                    let key = if p.name == "FramePosition" {
+                        key.clone()
+                    } else {
+                        format!("frame_{}", snake(&p.name))
+                    };
+                    again.set_attr(&p.name, format!("{{{key}}}"));
+                }
+            }
+            if self.usable("ForceSuccess") && self.usable("Sequence") {
+                let look = parent(
+                    "ForceSuccess",
+                    &[],
+                    vec![parent(
+                        "Sequence",
+                        &[],
+                        vec![
+                            again,
+                            node("FlyToCoordinates", &[(port.as_str(), approach.clone())]),
+                        ],
+                    )],
+                );
+                self.push(
+                    look,
+                    "Look again from close by and refine the line-up (optional)".to_string(),
+                );
+            }
+            self.push(
+                node("FlyToCoordinates", &[(port.as_str(), exit.clone())]),
+                format!("Cross head-on to 1 m past the opening {exit}"),
+            );
+            self.pos_known = false;
+            return Ok(());
+        }
         self.push(
             node("FlyToCoordinates", &[(port.as_str(), format!("{{{key}}}"))]),
             format!("Fly to the detected frame centre {{{key}}} (its height sets the altitude)"),
