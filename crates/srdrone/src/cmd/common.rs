@@ -39,41 +39,19 @@ pub fn reasoner(flag: Option<&str>, record: Option<&Path>) -> anyhow::Result<Box
     from_spec(&spec, &ctx).with_context(|| format!("building the reasoner for --llm {spec}"))
 }
 
-/// The scene kind of a task: the classes of its known and hidden objects.
-pub fn scene_kind(task: &Task) -> String {
-    let mut kinds: Vec<&str> = task
-        .briefing
-        .objects
-        .iter()
-        .map(|o| o.shape.class_name())
-        .chain(task.hidden.iter().map(|h| h.object.shape.class_name()))
-        .collect();
-    kinds.sort_unstable();
-    kinds.dedup();
-    if kinds.is_empty() {
-        "open_room".into()
-    } else {
-        kinds.join(",")
-    }
-}
-
 /// The profile of a task.
 pub fn profile_of(task: &Task) -> anyhow::Result<Profile> {
     Profile::resolve(&task.profile, profiles_dir().as_deref())
         .with_context(|| format!("loading hardware profile `{}`", task.profile))
 }
 
-/// The loop's mission for a task.
+/// The loop's mission for a task: the same mission the benchmark builds
+/// (briefing text, scene kind from the briefed objects only, the profile's
+/// manifest), so `srdrone run` and `srdrone bench` share experience units.
 pub fn mission_of(task: &Task) -> anyhow::Result<Mission> {
-    let profile = profile_of(task)?;
-    Ok(Mission {
-        task_id: Some(task.id.clone()),
-        instruction: task.instruction.clone(),
-        briefing: srdrone_eval::evaluator::briefing_text(&task.briefing),
-        scene_kind: scene_kind(task),
-        profile: profile.name.clone(),
-        manifest: srdrone_drone::profile_manifest(&profile),
-    })
+    let bt = srdrone_bench::BenchTask::new(task.clone(), profiles_dir().as_deref())
+        .with_context(|| format!("building the mission of task {}", task.id))?;
+    Ok(bt.mission)
 }
 
 /// The simulator as the loop's executor: every iteration flies the same
