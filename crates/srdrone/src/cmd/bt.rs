@@ -141,10 +141,7 @@ pub fn run(args: Args) -> Result<ExitCode> {
             nodes,
             profile,
             json,
-        } => {
-            PROFILE.with(|p| *p.borrow_mut() = profile);
-            cmd_validate(&file, nodes.as_deref(), json)
-        }
+        } => cmd_validate(&file, nodes.as_deref(), profile.as_deref(), json),
         Command::Fmt {
             file,
             check,
@@ -156,10 +153,7 @@ pub fn run(args: Args) -> Result<ExitCode> {
             format,
             nodes,
             profile,
-        } => {
-            PROFILE.with(|p| *p.borrow_mut() = profile);
-            cmd_nodes(format, nodes.as_deref())
-        }
+        } => cmd_nodes(format, nodes.as_deref(), profile.as_deref()),
         Command::Run {
             file,
             tree,
@@ -194,18 +188,12 @@ fn bad_input(json: bool, msg: &str) -> Result<ExitCode> {
     Ok(ExitCode::from(2))
 }
 
-thread_local! {
-    /// The `--profile` of the running subcommand, if any.
-    static PROFILE: std::cell::RefCell<Option<String>> = const { std::cell::RefCell::new(None) };
-}
-
 /// Built-in models plus the manifest at `path`, if any (its nodes replace
 /// built-ins with the same ID).
-fn load_manifest(path: Option<&Path>) -> Result<Manifest> {
-    let profile = PROFILE.with(|p| p.borrow().clone());
+fn load_manifest(path: Option<&Path>, profile: Option<&str>) -> Result<Manifest> {
     let mut m = match profile {
         Some(spec) => {
-            srdrone_drone::manifest_for_profile(&spec, super::common::profiles_dir().as_deref())
+            srdrone_drone::manifest_for_profile(spec, super::common::profiles_dir().as_deref())
                 .with_context(|| format!("loading hardware profile `{spec}`"))?
         }
         None => Factory::new().manifest(),
@@ -238,8 +226,13 @@ fn parse_error_json(e: &ParseError) -> serde_json::Value {
     })
 }
 
-fn cmd_validate(file: &Path, nodes: Option<&Path>, json: bool) -> Result<ExitCode> {
-    let manifest = match load_manifest(nodes) {
+fn cmd_validate(
+    file: &Path,
+    nodes: Option<&Path>,
+    profile: Option<&str>,
+    json: bool,
+) -> Result<ExitCode> {
+    let manifest = match load_manifest(nodes, profile) {
         Ok(m) => m,
         Err(e) => return bad_input(json, &format!("{e:#}")),
     };
@@ -367,8 +360,8 @@ fn cmd_diff(a: &Path, b: &Path, json: bool) -> Result<ExitCode> {
     })
 }
 
-fn cmd_nodes(format: NodesFormat, nodes: Option<&Path>) -> Result<ExitCode> {
-    let m = match load_manifest(nodes) {
+fn cmd_nodes(format: NodesFormat, nodes: Option<&Path>, profile: Option<&str>) -> Result<ExitCode> {
+    let m = match load_manifest(nodes, profile) {
         Ok(m) => m,
         Err(e) => return bad_input(false, &format!("{e:#}")),
     };
