@@ -61,6 +61,12 @@ pub struct ConnectOptions {
     pub component_id: u8,
     /// Only talk to this system id (default: the first autopilot heard).
     pub target_system: Option<u8>,
+    /// Treat a HEARTBEAT with `MAV_AUTOPILOT_GENERIC` (0) as this flight
+    /// stack. MAVSDK's server components (ActionServer / TelemetryServer
+    /// "vehicles") and some custom autopilots announce themselves as GENERIC;
+    /// by default (`None`) such heartbeats are ignored and [`connect`]'s
+    /// error says that one was heard.
+    pub generic_autopilot: Option<Autopilot>,
     /// How long [`connect`] waits for the autopilot's heartbeat and first position.
     pub connect_timeout: Duration,
     /// No heartbeat for this long → link lost (default 1 s).
@@ -93,6 +99,7 @@ impl Default for ConnectOptions {
             system_id: 245,
             component_id: 191,
             target_system: None,
+            generic_autopilot: None,
             connect_timeout: Duration::from_secs(10),
             heartbeat_timeout: Duration::from_secs(1),
             land_after_link_loss: Some(Duration::from_secs(3)),
@@ -166,6 +173,8 @@ struct Shared {
     autopilot: Option<Autopilot>,
     last_heartbeat: Option<Instant>,
     custom_mode: u32,
+    /// `autopilot` and `type` fields of the last autopilot HEARTBEAT.
+    heartbeat_kind: Option<(u8, u8)>,
     armed: bool,
     critical: bool,
     landed: LandedState,
@@ -185,6 +194,8 @@ struct Shared {
     pending: BTreeMap<u64, PendingCmd>,
     stats: LinkStats,
     warned_foreign: bool,
+    /// A GENERIC-autopilot heartbeat heard while none is accepted: (system, component).
+    heard_generic: Option<(u8, u8)>,
     closed: Option<String>,
     log: bool,
 }
@@ -243,6 +254,7 @@ pub fn connect(url: &str, opts: ConnectOptions) -> Result<MavlinkVehicle, Mavlin
         autopilot: None,
         last_heartbeat: None,
         custom_mode: 0,
+        heartbeat_kind: None,
         armed: false,
         critical: false,
         landed: LandedState::Unknown,
@@ -262,6 +274,7 @@ pub fn connect(url: &str, opts: ConnectOptions) -> Result<MavlinkVehicle, Mavlin
         pending: BTreeMap::new(),
         stats: LinkStats::default(),
         warned_foreign: false,
+        heard_generic: None,
         closed: None,
         log: opts.log,
     }));
@@ -300,12 +313,22 @@ pub fn connect(url: &str, opts: ConnectOptions) -> Result<MavlinkVehicle, Mavlin
             }
             if Instant::now() >= deadline {
                 let reason = match (s.autopilot, s.pos) {
-                    (None, _) => format!(
-                        "no HEARTBEAT from a PX4 or ArduPilot autopilot within {:.1} s ({} messages, {} bad frames)",
-                        v.opts.connect_timeout.as_secs_f64(),
-                        s.stats.received + s.stats.foreign,
-                        s.stats.bad_frames
-                    ),
+                    (None, _) => {
+                        let generic = match s.heard_generic {
+                            Some((sys, comp)) => format!(
+                                "; heard a MAV_AUTOPILOT_GENERIC heartbeat from system {sys} \
+                                 component {comp} (a MAVSDK server component?), ignored \
+                                 unless ConnectOptions::generic_autopilot is set"
+                            ),
+                            None => String::new(),
+                        };
+                        format!(
+                            "no HEARTBEAT from a PX4 or ArduPilot autopilot within {:.1} s ({} messages, {} bad frames){generic}",
+                            v.opts.connect_timeout.as_secs_f64(),
+                            s.stats.received + s.stats.foreign,
+                            s.stats.bad_frames
+                        )
+                    }
                     (Some(a), None) => format!(
                         "{} heartbeat heard but no LOCAL_POSITION_NED within {:.1} s",
                         a.name(),
@@ -345,6 +368,13 @@ impl MavlinkVehicle {
     /// Link counters.
     pub fn stats(&self) -> LinkStats {
         self.lock().stats
+    }
+
+    /// `(autopilot, type)` of the last autopilot HEARTBEAT as sent
+    /// (`MAV_AUTOPILOT_*`, `MAV_TYPE_*`), e.g. `(12, 2)` for a PX4 quadrotor,
+    /// `(0, 0)` for a MAVSDK server component.
+    pub fn heartbeat_kind(&self) -> Option<(u8, u8)> {
+        self.lock().heartbeat_kind
     }
 
     /// The raw PX4/ArduPilot `custom_mode` of the last heartbeat.
@@ -929,12 +959,31 @@ pub fn trapezoid_step(p: Vec3, v: Vec3, target: Vec3, vmax: f64, a: f64, dt: f64
     (p2, v2)
 }
 
+/// The flight stack a heartbeat's autopilot field stands for under `opts`.
+fn autopilot_of(opts: &ConnectOptions, a: mav::MavAutopilot) -> Option<Autopilot> {
+    match a {
+        mav::MavAutopilot::MAV_AUTOPILOT_GENERIC => opts.generic_autopilot,
+        a => Autopilot::from_heartbeat(a),
+    }
+}
+
 fn handle(s: &mut Shared, opts: &ConnectOptions, h: mavlink::MavHeader, m: Msg) {
     let sys = h.system_id.min(255) as u8;
     // Lock onto the first autopilot heard (or the one asked for).
     if s.target.is_none() {
         if let Msg::HEARTBEAT(hb) = &m {
-            if let Some(ap) = Autopilot::from_heartbeat(hb.autopilot) {
+            if hb.autopilot == mav::MavAutopilot::MAV_AUTOPILOT_GENERIC
+                && opts.generic_autopilot.is_none()
+                && s.heard_generic.is_none()
+            {
+                s.heard_generic = Some((sys, h.component_id));
+                s.log(&format!(
+                    "ignoring a MAV_AUTOPILOT_GENERIC heartbeat from system {sys} component {} \
+                     (set ConnectOptions::generic_autopilot to fly it)",
+                    h.component_id
+                ));
+            }
+            if let Some(ap) = autopilot_of(opts, hb.autopilot) {
                 if opts.target_system.is_none_or(|t| t == sys) {
                     s.target = Some((sys, h.component_id));
                     s.autopilot = Some(ap);
@@ -965,7 +1014,7 @@ fn handle(s: &mut Shared, opts: &ConnectOptions, h: mavlink::MavHeader, m: Msg) 
     let now_us = s.now_us();
     match m {
         Msg::HEARTBEAT(hb) => {
-            if h.component_id != tc || Autopilot::from_heartbeat(hb.autopilot).is_none() {
+            if h.component_id != tc || autopilot_of(opts, hb.autopilot).is_none() {
                 return; // another component of the same system (camera, gimbal …)
             }
             s.last_heartbeat = Some(Instant::now());
@@ -974,6 +1023,7 @@ fn handle(s: &mut Shared, opts: &ConnectOptions, h: mavlink::MavHeader, m: Msg) 
             }
             let was = s.mode();
             s.custom_mode = hb.custom_mode;
+            s.heartbeat_kind = Some((hb.autopilot as u8, hb.mavtype as u8));
             s.armed = hb
                 .base_mode
                 .contains(mav::MavModeFlag::MAV_MODE_FLAG_SAFETY_ARMED);

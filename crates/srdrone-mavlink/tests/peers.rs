@@ -6,37 +6,12 @@
 
 mod common;
 
-use std::path::PathBuf;
+use std::path::{Path, PathBuf};
 use std::process::{Command, Stdio};
 use std::time::{Duration, Instant};
 
-fn repo_root() -> PathBuf {
-    PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../..")
-}
-
-/// The venv's python, or `None` (skip) — panics when peers are required.
-pub fn peer_python() -> Option<PathBuf> {
-    let py = std::env::var_os("SRDRONE_PEERS_PYTHON")
-        .map(PathBuf::from)
-        .unwrap_or_else(|| repo_root().join(".venv-mavlink/bin/python"));
-    if py.exists() {
-        return Some(py);
-    }
-    if std::env::var("SRDRONE_REQUIRE_PEERS").as_deref() == Ok("1") {
-        panic!(
-            "SRDRONE_REQUIRE_PEERS=1 but {} is missing: run scripts/setup-mavlink-peers.sh",
-            py.display()
-        );
-    }
-    eprintln!(
-        "SKIP: MAVLink peer test: {} not found (run scripts/setup-mavlink-peers.sh)",
-        py.display()
-    );
-    None
-}
-
 /// Runs a peer script against `port` with a wall-clock bound; returns its output.
-fn run_peer(py: &PathBuf, script: &str, port: u16, limit: Duration) -> (bool, String) {
+fn run_peer(py: &Path, script: &str, port: u16, limit: Duration) -> (bool, String) {
     let path = PathBuf::from(env!("CARGO_MANIFEST_DIR"))
         .join("tests/peers")
         .join(script);
@@ -69,7 +44,9 @@ fn run_peer(py: &PathBuf, script: &str, port: u16, limit: Duration) -> (bool, St
 
 #[test]
 fn pymavlink_flies_the_simulator() {
-    let Some(py) = peer_python() else { return };
+    let Some(py) = common::peer_python() else {
+        return;
+    };
     let served = common::serve(common::empty_sim(), 1.0);
     let (ok, out) = run_peer(
         &py,
@@ -89,7 +66,9 @@ fn pymavlink_flies_the_simulator() {
 
 #[test]
 fn mavsdk_flies_the_simulator() {
-    let Some(py) = peer_python() else { return };
+    let Some(py) = common::peer_python() else {
+        return;
+    };
     let served = common::serve(common::empty_sim(), 1.0);
     let (ok, out) = run_peer(&py, "mavsdk_fly.py", served.port, Duration::from_secs(100));
     println!("{out}");

@@ -1,8 +1,10 @@
-//! Shared helpers: free loopback ports, a simulator server thread.
+//! Shared helpers: free loopback ports, a simulator server thread, the
+//! peers' Python.
 
 #![allow(dead_code)]
 
 use std::net::UdpSocket;
+use std::path::PathBuf;
 use std::sync::atomic::{AtomicBool, Ordering};
 use std::sync::Arc;
 use std::thread::JoinHandle;
@@ -72,4 +74,31 @@ pub fn serve(sim: SimVehicle, speed: f64) -> Served {
 /// An empty-room simulator.
 pub fn empty_sim() -> SimVehicle {
     SimVehicle::new(Scene::default(), Start::default(), SimParams::default(), 3).unwrap()
+}
+
+/// The repository root.
+pub fn repo_root() -> PathBuf {
+    PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../..")
+}
+
+/// The peers venv's python (`SRDRONE_PEERS_PYTHON`, else `.venv-mavlink/`),
+/// or `None` (skip, with a notice) — panics when `SRDRONE_REQUIRE_PEERS=1`.
+pub fn peer_python() -> Option<PathBuf> {
+    let py = std::env::var_os("SRDRONE_PEERS_PYTHON")
+        .map(PathBuf::from)
+        .unwrap_or_else(|| repo_root().join(".venv-mavlink/bin/python"));
+    if py.exists() {
+        return Some(py);
+    }
+    if std::env::var("SRDRONE_REQUIRE_PEERS").as_deref() == Ok("1") {
+        panic!(
+            "SRDRONE_REQUIRE_PEERS=1 but {} is missing: run scripts/setup-mavlink-peers.sh",
+            py.display()
+        );
+    }
+    eprintln!(
+        "SKIP: MAVLink peer test: {} not found (run scripts/setup-mavlink-peers.sh)",
+        py.display()
+    );
+    None
 }
