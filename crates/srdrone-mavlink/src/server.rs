@@ -43,6 +43,10 @@ pub struct ServeOptions {
     pub offboard_loss: Duration,
     /// Stop after this much wall time (`None`: until asked to stop).
     pub duration: Option<Duration>,
+    /// Answer the first this many OFFBOARD requests `TEMPORARILY_REJECTED`
+    /// even with a fresh setpoint stream, like a PX4 that is still settling
+    /// (default 0; for testing clients' retries).
+    pub refuse_offboard: u32,
     /// Print log lines on stderr.
     pub log: bool,
 }
@@ -57,6 +61,7 @@ impl Default for ServeOptions {
             telemetry_hz: 50.0,
             offboard_loss: Duration::from_secs(1),
             duration: None,
+            refuse_offboard: 0,
             log: true,
         }
     }
@@ -101,6 +106,7 @@ pub struct MavlinkServer<V: Vehicle> {
     warned_foreign: bool,
     started: Instant,
     crashed: Option<String>,
+    refuse_offboard_left: u32,
 }
 
 impl<V: Vehicle> MavlinkServer<V> {
@@ -121,7 +127,6 @@ impl<V: Vehicle> MavlinkServer<V> {
         Ok(MavlinkServer {
             link,
             vehicle,
-            opts,
             report: ServeReport::default(),
             setpoint_times: VecDeque::new(),
             waits: Vec::new(),
@@ -129,6 +134,8 @@ impl<V: Vehicle> MavlinkServer<V> {
             warned_foreign: false,
             started: Instant::now(),
             crashed: None,
+            refuse_offboard_left: opts.refuse_offboard,
+            opts,
         })
     }
 
@@ -446,6 +453,14 @@ impl<V: Vehicle> MavlinkServer<V> {
             }
         };
         match mode {
+            FlightMode::Offboard if self.refuse_offboard_left > 0 => {
+                self.refuse_offboard_left -= 1;
+                deny(
+                    self,
+                    mav::MavResult::MAV_RESULT_TEMPORARILY_REJECTED,
+                    "Offboard refused: not ready yet",
+                )
+            }
             FlightMode::Offboard if !self.stream_fresh() => deny(
                 self,
                 mav::MavResult::MAV_RESULT_TEMPORARILY_REJECTED,

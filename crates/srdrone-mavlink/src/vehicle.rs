@@ -196,6 +196,8 @@ struct Shared {
     warned_foreign: bool,
     /// A GENERIC-autopilot heartbeat heard while none is accepted: (system, component).
     heard_generic: Option<(u8, u8)>,
+    /// Autopilots heard but not taken (`target_system` asks for another).
+    passed_over: std::collections::BTreeSet<u8>,
     closed: Option<String>,
     log: bool,
 }
@@ -275,6 +277,7 @@ pub fn connect(url: &str, opts: ConnectOptions) -> Result<MavlinkVehicle, Mavlin
         stats: LinkStats::default(),
         warned_foreign: false,
         heard_generic: None,
+        passed_over: Default::default(),
         closed: None,
         log: opts.log,
     }));
@@ -321,6 +324,15 @@ pub fn connect(url: &str, opts: ConnectOptions) -> Result<MavlinkVehicle, Mavlin
                                  unless ConnectOptions::generic_autopilot is set"
                             ),
                             None => String::new(),
+                        };
+                        let generic = if s.passed_over.is_empty() {
+                            generic
+                        } else {
+                            format!(
+                                "{generic}; heard autopilot system(s) {:?} but target_system is {}",
+                                s.passed_over,
+                                v.opts.target_system.unwrap_or(0)
+                            )
                         };
                         format!(
                             "no HEARTBEAT from a PX4 or ArduPilot autopilot within {:.1} s ({} messages, {} bad frames){generic}",
@@ -984,7 +996,15 @@ fn handle(s: &mut Shared, opts: &ConnectOptions, h: mavlink::MavHeader, m: Msg) 
                 ));
             }
             if let Some(ap) = autopilot_of(opts, hb.autopilot) {
-                if opts.target_system.is_none_or(|t| t == sys) {
+                if opts.target_system.is_some_and(|t| t != sys) {
+                    if s.passed_over.insert(sys) {
+                        s.log(&format!(
+                            "ignoring {} autopilot system {sys}: target_system is {}",
+                            ap.name(),
+                            opts.target_system.unwrap_or(0)
+                        ));
+                    }
+                } else {
                     s.target = Some((sys, h.component_id));
                     s.autopilot = Some(ap);
                     s.log(&format!(

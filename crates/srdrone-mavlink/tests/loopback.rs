@@ -3,14 +3,18 @@
 
 mod common;
 
+use std::cell::RefCell;
 use std::net::UdpSocket;
+use std::rc::Rc;
 use std::time::{Duration, Instant};
 
 use mavlink::dialects::ardupilotmega as mav;
-use srdrone_mavlink::{connect, Autopilot, ConnectOptions, Link, LinkUrl, Msg, Received};
+use srdrone_mavlink::{
+    connect, Autopilot, ConnectOptions, Link, LinkUrl, MavlinkError, Msg, Received, ServeOptions,
+};
 use srdrone_msg::{
-    CommandState, CommandTicket, EventKind, FlightMode, LandedState, TrajectorySetpoint, Vec3,
-    Vehicle, VehicleCommand, VehicleError,
+    ActionStatus, CommandState, CommandTicket, EventKind, FlightMode, LandedState,
+    TrajectorySetpoint, Vec3, Vehicle, VehicleCommand, VehicleError,
 };
 
 fn opts() -> ConnectOptions {
@@ -293,4 +297,243 @@ fn malformed_frames_and_foreign_systems_are_ignored() {
     // rust-mavlink's parser skips bytes without a valid frame (bad CRC, truncated)
     // silently; frames that parse but carry bad values are counted in bad_frames.
     assert!(st.foreign >= 1, "{st:?}");
+}
+
+fn refusing_server(refuse_offboard: u32) -> common::Served {
+    common::serve_with(
+        common::empty_sim(),
+        ServeOptions {
+            refuse_offboard,
+            log: false,
+            ..Default::default()
+        },
+    )
+}
+
+fn takeoff_and_land(port: u16) -> srdrone_msg::FlightLog {
+    let v = connect(&format!("udpout:127.0.0.1:{port}"), opts()).unwrap();
+    let vehicle: Rc<RefCell<dyn Vehicle>> = Rc::new(RefCell::new(v));
+    common::fly_tree(
+        vehicle,
+        r#"<Sequence><TakeOff takeoff_target="0;0;1"/><Land/></Sequence>"#,
+        40.0,
+    )
+}
+
+#[test]
+fn takeoff_retries_offboard_while_the_autopilot_temporarily_rejects_it() {
+    let served = refusing_server(2);
+    let log = takeoff_and_land(served.port);
+    let a = common::actions(&log);
+    assert_eq!(log.actions.len(), 2, "{a:#?}");
+    assert!(
+        log.actions
+            .iter()
+            .all(|x| x.status == ActionStatus::Success),
+        "{a:#?}"
+    );
+    let attempts: u32 = log.actions[0].ports["offboard_attempts"].parse().unwrap();
+    assert!(attempts >= 3, "two refusals, then accepted: {a:#?}");
+    // The refusals' reason reached the flight log as autopilot STATUSTEXT.
+    assert!(
+        log.events.iter().any(|e| matches!(&e.kind,
+            EventKind::StatusText { text, .. } if text.contains("Offboard refused"))),
+        "{:?}",
+        log.events
+    );
+    assert!(!served.stop().crashed);
+}
+
+#[test]
+fn takeoff_fails_with_the_autopilots_reason_when_offboard_stays_refused() {
+    let served = refusing_server(1000);
+    let log = takeoff_and_land(served.port);
+    let t = &log.actions[0];
+    assert_eq!(t.node_id, "TakeOff");
+    assert_eq!(t.status, ActionStatus::Failure);
+    let f = t.failure.as_ref().unwrap();
+    assert_eq!(f.code, "command_rejected");
+    assert!(
+        f.reason.starts_with(
+            "switch to offboard refused by the vehicle: TEMPORARILY_REJECTED (6 attempts over"
+        ),
+        "{}",
+        f.reason
+    );
+    assert_eq!(log.actions.len(), 1, "the Sequence stops at TakeOff");
+}
+
+#[test]
+fn a_peer_that_never_acks_fails_the_takeoff_node_with_a_reason() {
+    let port = common::free_port();
+    let fake = FakePx4::new(port);
+    let pump = std::thread::spawn(move || {
+        let mut cmds = Vec::new();
+        fake.pump(6.0, true, &mut cmds);
+        cmds
+    });
+    let v = connect(
+        &format!("udpout:127.0.0.1:{port}"),
+        ConnectOptions {
+            ack_timeout: Duration::from_millis(200),
+            retries: 2,
+            ..opts()
+        },
+    )
+    .unwrap();
+    let vehicle: Rc<RefCell<dyn Vehicle>> = Rc::new(RefCell::new(v));
+    let log = common::fly_tree(
+        vehicle,
+        r#"<Sequence><TakeOff takeoff_target="0;0;1"/><Land/></Sequence>"#,
+        20.0,
+    );
+    let t = &log.actions[0];
+    assert_eq!(
+        t.status,
+        ActionStatus::Failure,
+        "{:?}",
+        common::actions(&log)
+    );
+    let f = t.failure.as_ref().unwrap();
+    assert_eq!(f.code, "command_rejected");
+    assert_eq!(
+        f.reason,
+        "arming got no acknowledgement from the vehicle (timed out after its retries)"
+    );
+    let cmds = pump.join().unwrap();
+    let arms = cmds
+        .iter()
+        .filter(|c| c.command == mav::MavCmd::MAV_CMD_COMPONENT_ARM_DISARM)
+        .count();
+    assert_eq!(arms, 3, "one send, two retries");
+}
+
+#[test]
+fn a_wrong_target_system_is_a_clear_connect_error() {
+    let served = common::serve(common::empty_sim(), 1.0);
+    let e = connect(
+        &format!("udpout:127.0.0.1:{}", served.port),
+        ConnectOptions {
+            target_system: Some(7),
+            connect_timeout: Duration::from_millis(1500),
+            ..opts()
+        },
+    )
+    .unwrap_err();
+    assert!(matches!(e, MavlinkError::NoAutopilot { .. }), "{e}");
+    let text = e.to_string();
+    assert!(
+        text.contains("heard autopilot system(s) {1} but target_system is 7"),
+        "{text}"
+    );
+}
+
+#[test]
+fn the_server_survives_junk_foreign_targets_and_unexpected_commands() {
+    let served = common::serve(common::empty_sim(), 1.0);
+    let dest = format!("127.0.0.1:{}", served.port);
+    // Junk first (the server's udpin replies to the last sender).
+    let junk = UdpSocket::bind("127.0.0.1:0").unwrap();
+    junk.send_to(b"\xfd\x09garbage that is not MAVLink", &dest)
+        .unwrap();
+    junk.send_to(
+        &[0xFE, 9, 0, 1, 1, 0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 0x12, 0x34],
+        &dest,
+    )
+    .unwrap();
+    let gcs = Link::open(
+        &LinkUrl::parse(&format!("udpout:{dest}")).unwrap(),
+        255,
+        190,
+    )
+    .unwrap();
+    let cmd = |target: u8, command: mav::MavCmd, p: [f32; 7]| {
+        Msg::COMMAND_LONG(mav::COMMAND_LONG_DATA {
+            param1: p[0],
+            param2: p[1],
+            param3: p[2],
+            param4: p[3],
+            param5: p[4],
+            param6: p[5],
+            param7: p[6],
+            command,
+            target_system: target,
+            target_component: 1,
+            confirmation: 0,
+        })
+    };
+    let nan = f32::NAN;
+    let sends = [
+        // For another vehicle: ignored, no ack.
+        cmd(
+            9,
+            mav::MavCmd::MAV_CMD_COMPONENT_ARM_DISARM,
+            [1.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0],
+        ),
+        // A command the simulator does not do: UNSUPPORTED.
+        cmd(1, mav::MavCmd::MAV_CMD_DO_SET_SERVO, [1.0; 7]),
+        // A mode change with NaN modes: DENIED.
+        cmd(
+            1,
+            mav::MavCmd::MAV_CMD_DO_SET_MODE,
+            [1.0, nan, nan, 0.0, 0.0, 0.0, 0.0],
+        ),
+        // A setpoint with NaN position, and one in a global frame: ignored.
+        Msg::SET_POSITION_TARGET_LOCAL_NED(mav::SET_POSITION_TARGET_LOCAL_NED_DATA {
+            x: nan,
+            type_mask: mav::PositionTargetTypemask::from_bits_truncate(0x0DF8),
+            target_system: 1,
+            target_component: 1,
+            coordinate_frame: mav::MavFrame::MAV_FRAME_LOCAL_NED,
+            ..Default::default()
+        }),
+        Msg::SET_POSITION_TARGET_LOCAL_NED(mav::SET_POSITION_TARGET_LOCAL_NED_DATA {
+            type_mask: mav::PositionTargetTypemask::from_bits_truncate(0x0DF8),
+            target_system: 1,
+            target_component: 1,
+            coordinate_frame: mav::MavFrame::MAV_FRAME_GLOBAL,
+            ..Default::default()
+        }),
+        // An ack nobody asked for.
+        Msg::COMMAND_ACK(mav::COMMAND_ACK_DATA {
+            command: mav::MavCmd::MAV_CMD_NAV_LAND,
+            result: mav::MavResult::MAV_RESULT_ACCEPTED,
+            ..Default::default()
+        }),
+        // Still a working vehicle: arming is accepted.
+        cmd(
+            1,
+            mav::MavCmd::MAV_CMD_COMPONENT_ARM_DISARM,
+            [1.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0],
+        ),
+    ];
+    let mut acks = Vec::new();
+    for m in &sends {
+        gcs.send(m).unwrap();
+        let until = Instant::now() + Duration::from_millis(300);
+        while Instant::now() < until {
+            match gcs.try_recv() {
+                Received::Message(_, m) => {
+                    if let Msg::COMMAND_ACK(a) = *m {
+                        acks.push((a.command, a.result));
+                    }
+                }
+                _ => std::thread::sleep(Duration::from_millis(5)),
+            }
+        }
+    }
+    use mav::MavCmd::*;
+    use mav::MavResult::*;
+    assert_eq!(
+        acks,
+        vec![
+            (MAV_CMD_DO_SET_SERVO, MAV_RESULT_UNSUPPORTED),
+            (MAV_CMD_DO_SET_MODE, MAV_RESULT_DENIED),
+            (MAV_CMD_COMPONENT_ARM_DISARM, MAV_RESULT_ACCEPTED),
+        ]
+    );
+    let report = served.stop();
+    assert_eq!(report.foreign, 1, "{report:?}");
+    assert_eq!(report.setpoints, 0, "{report:?}");
+    assert!(!report.crashed);
 }

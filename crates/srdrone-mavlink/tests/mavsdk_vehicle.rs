@@ -16,11 +16,10 @@ use std::rc::Rc;
 use std::sync::mpsc::{channel, Receiver};
 use std::time::{Duration, Instant};
 
-use srdrone_drone::{fly_vehicle, Envelope, EnvelopeMode, Profile, VehicleFlight};
 use srdrone_mavlink::{connect, Autopilot, ConnectOptions, MavlinkError, MavlinkVehicle};
 use srdrone_msg::{
-    ActionStatus, CommandState, CommandTicket, EventKind, FlightHeader, FlightMode, LandedState,
-    Vec3, Vehicle, VehicleCommand,
+    ActionStatus, CommandState, CommandTicket, EventKind, FlightMode, LandedState, Vec3, Vehicle,
+    VehicleCommand,
 };
 
 /// The MAVSDK vehicle process; told to quit (then killed) when dropped.
@@ -246,57 +245,18 @@ fn mavlink_vehicle_flies_a_mavsdk_server_side_vehicle() {
     //    twice by ActionServer), climbs on our setpoint stream (followed by the
     //    script through MavlinkDirectServer), flies, lands (NAV_LAND acked by
     //    the script: ActionServer has no handler for it).
-    let root = common::repo_root();
-    let task = srdrone_eval::load_task(root.join("tasks/t01-forward-then-left.toml")).unwrap();
-    let profile = Profile::resolve(&task.profile, Some(&root.join("profiles"))).unwrap();
-    let envelope = Envelope::new(
-        EnvelopeMode::Monitor,
-        task.room,
-        profile.sim_params().radius_m,
-        &profile.limits,
-    );
-    let header = FlightHeader {
-        schema_version: 0,
-        task_id: None,
-        instruction: None,
-        seed: 0,
-        plan_xml: String::new(),
-        profile: String::new(),
-        vehicle: String::new(),
-        envelope: String::new(),
-        start: task.start,
-        briefing: task.briefing.clone(),
-        world: srdrone_msg::Scene {
-            room: task.room,
-            objects: Vec::new(),
-        },
-        telemetry_period_us: 20_000,
-    };
-    let plan = r#"<root BTCPP_format="4"><BehaviorTree ID="MainTree"><Sequence>
-        <TakeOff takeoff_target="0.5;0.25;1"/>
-        <FlyToCoordinates coordinates="1.5;0.25;1"/>
-        <Land/>
-      </Sequence></BehaviorTree></root>"#;
     let shared = Rc::new(RefCell::new(v));
     let vehicle: Rc<RefCell<dyn Vehicle>> = shared.clone();
-    let log = fly_vehicle(
+    let log = common::fly_tree(
         vehicle,
-        plan,
-        VehicleFlight {
-            header,
-            profile,
-            envelope,
-            time_limit_s: 60.0,
-            record_transitions: false,
-            settle_s: 0.0,
-        },
-    )
-    .unwrap();
-    let summary: Vec<String> = log
-        .actions
-        .iter()
-        .map(|a| format!("{} {:?} {:?} {:?}", a.node_id, a.status, a.failure, a.ports))
-        .collect();
+        r#"<Sequence>
+            <TakeOff takeoff_target="0.5;0.25;1"/>
+            <FlyToCoordinates coordinates="1.5;0.25;1"/>
+            <Land/>
+          </Sequence>"#,
+        60.0,
+    );
+    let summary = common::actions(&log);
     assert_eq!(log.actions.len(), 3, "{summary:#?}");
     assert!(
         log.actions

@@ -106,12 +106,15 @@ impl Default for TakeOff {
     }
 }
 
-fn describe(state: &CommandState) -> String {
+/// `what` and how the vehicle answered, for a failure reason.
+fn describe(what: &str, state: &CommandState) -> String {
     match state {
-        CommandState::Rejected { reason } => reason.clone(),
-        CommandState::TimedOut => "no acknowledgement from the vehicle (timed out)".into(),
-        CommandState::Unknown => "the vehicle does not know the command".into(),
-        other => format!("{other:?}"),
+        CommandState::Rejected { reason } => format!("{what} refused by the vehicle: {reason}"),
+        CommandState::TimedOut => {
+            format!("{what} got no acknowledgement from the vehicle (timed out after its retries)")
+        }
+        CommandState::Unknown => format!("{what}: the vehicle does not know the command"),
+        other => format!("{what}: unexpected answer {other:?}"),
     }
 }
 
@@ -156,16 +159,15 @@ impl TakeOff {
                         return Step::Running;
                     }
                     other => {
-                        let why = describe(&other);
+                        let why = describe(cmd.what(), &other);
                         let reason = if self.attempts > 1 {
                             format!(
-                                "{} refused by the vehicle: {why} ({} attempts over {:.1} s)",
-                                cmd.what(),
+                                "{why} ({} attempts over {:.1} s)",
                                 self.attempts,
                                 d.time_us().saturating_sub(self.first_sent_us) as f64 / 1e6
                             )
                         } else {
-                            format!("{} refused by the vehicle: {why}", cmd.what())
+                            why
                         };
                         return Step::Fail("command_rejected", reason);
                     }

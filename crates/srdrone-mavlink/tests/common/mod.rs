@@ -10,8 +10,12 @@ use std::sync::Arc;
 use std::thread::JoinHandle;
 use std::time::Duration;
 
+use std::cell::RefCell;
+use std::rc::Rc;
+
+use srdrone_drone::{fly_vehicle, Envelope, EnvelopeMode, Profile, VehicleFlight};
 use srdrone_mavlink::{MavlinkServer, ServeOptions, ServeReport};
-use srdrone_msg::{Scene, Start};
+use srdrone_msg::{FlightHeader, FlightLog, Scene, Start, Vehicle};
 use srdrone_sim::{SimParams, SimVehicle};
 
 /// A UDP port free on 127.0.0.1 right now.
@@ -48,17 +52,24 @@ impl Drop for Served {
 
 /// Serves `sim` on `udpin:127.0.0.1:PORT`.
 pub fn serve(sim: SimVehicle, speed: f64) -> Served {
+    serve_with(
+        sim,
+        ServeOptions {
+            speed,
+            log: false,
+            ..Default::default()
+        },
+    )
+}
+
+/// Serves `sim` on `udpin:127.0.0.1:PORT` with `opts`.
+pub fn serve_with(sim: SimVehicle, opts: ServeOptions) -> Served {
     let port = free_port();
     let stop = Arc::new(AtomicBool::new(false));
     let s2 = stop.clone();
     let url = format!("udpin:127.0.0.1:{port}");
     let (tx, rx) = std::sync::mpsc::channel();
     let handle = std::thread::spawn(move || {
-        let opts = ServeOptions {
-            speed,
-            log: false,
-            ..Default::default()
-        };
         let mut server = MavlinkServer::new(&url, sim, opts).unwrap();
         tx.send(()).unwrap();
         server.run(&s2).unwrap()
@@ -101,4 +112,59 @@ pub fn peer_python() -> Option<PathBuf> {
         py.display()
     );
     None
+}
+
+/// Flies the tree `body` (inside `<Sequence>` … of a MainTree) on `vehicle`
+/// in T01's empty room, with the executor and the indoor PX4 profile.
+pub fn fly_tree(vehicle: Rc<RefCell<dyn Vehicle>>, body: &str, time_limit_s: f64) -> FlightLog {
+    let root = repo_root();
+    let task = srdrone_eval::load_task(root.join("tasks/t01-forward-then-left.toml")).unwrap();
+    let profile = Profile::resolve(&task.profile, Some(&root.join("profiles"))).unwrap();
+    let envelope = Envelope::new(
+        EnvelopeMode::Monitor,
+        task.room,
+        profile.sim_params().radius_m,
+        &profile.limits,
+    );
+    let header = FlightHeader {
+        schema_version: 0,
+        task_id: None,
+        instruction: None,
+        seed: 0,
+        plan_xml: String::new(),
+        profile: String::new(),
+        vehicle: String::new(),
+        envelope: String::new(),
+        start: task.start,
+        briefing: task.briefing.clone(),
+        world: Scene {
+            room: task.room,
+            objects: Vec::new(),
+        },
+        telemetry_period_us: 20_000,
+    };
+    let plan = format!(
+        r#"<root BTCPP_format="4"><BehaviorTree ID="MainTree">{body}</BehaviorTree></root>"#
+    );
+    fly_vehicle(
+        vehicle,
+        &plan,
+        VehicleFlight {
+            header,
+            profile,
+            envelope,
+            time_limit_s,
+            record_transitions: false,
+            settle_s: 0.0,
+        },
+    )
+    .unwrap()
+}
+
+/// One line per action: node, status, failure, ports.
+pub fn actions(log: &FlightLog) -> Vec<String> {
+    log.actions
+        .iter()
+        .map(|a| format!("{} {:?} {:?} {:?}", a.node_id, a.status, a.failure, a.ports))
+        .collect()
 }
