@@ -1,5 +1,17 @@
 //! The critical events of a flight (collision, no-fly-zone entry, frame
 //! crossing, detection) and the check that T_sem reports each of them.
+//!
+//! # The check
+//!
+//! Every critical event belongs to the T_sem line whose interval covers
+//! it (the first such line, as CMSR assigns events to the step whose
+//! segment `(t_{i-1}, t_i]` holds them). That line must contain the
+//! event's needle **once per event**: a line with three collisions with
+//! `box-1` must say `COLLIDED with box-1` three times; camera sightings,
+//! which T_sem groups ("forward camera saw a frame 3× (frame#1, 0.9-2.9
+//! s)"), count with their `N×` multiplier; a detector node's observations
+//! count as `detected ` phrases. Events after the last line's interval
+//! may be on any line.
 
 use serde::{Deserialize, Serialize};
 use srdrone_msg::{ActionStatus, EventKind, FlightLog};
@@ -13,7 +25,8 @@ pub struct CriticalEvent {
     pub kind: String,
     /// Time, µs.
     pub t_us: u64,
-    /// What T_sem must contain on the line covering `t_us`.
+    /// What T_sem must contain on the line covering `t_us` (once per
+    /// event).
     pub needle: String,
 }
 
@@ -36,7 +49,15 @@ pub fn critical_events(log: &FlightLog) -> Vec<CriticalEvent> {
                     "OUTSIDE its opening".to_string()
                 },
             ),
-            EventKind::Detection { class_name, .. } => ("detection", format!("saw a {class_name}")),
+            EventKind::Detection {
+                camera, class_name, ..
+            } => (
+                "detection",
+                format!(
+                    "{} camera saw a {class_name}",
+                    crate::cmsr::camera_word(*camera)
+                ),
+            ),
             _ => continue,
         };
         out.push(CriticalEvent {
@@ -61,24 +82,70 @@ pub fn critical_events(log: &FlightLog) -> Vec<CriticalEvent> {
     out
 }
 
-/// The critical events T_sem does not report on the line whose interval
-/// covers them (or, for events after the last step, on any line).
+/// How many events a line reports for `needle`: its occurrences, a
+/// grouped camera sighting counting `N×`.
+fn reported(text: &str, needle: &str) -> usize {
+    let mut n = 0;
+    let mut rest = text;
+    while let Some(i) = rest.find(needle) {
+        rest = &rest[i + needle.len()..];
+        let mult = rest
+            .strip_prefix(' ')
+            .and_then(|r| r.split_once('×'))
+            .and_then(|(d, _)| d.parse::<usize>().ok())
+            .unwrap_or(1);
+        n += mult;
+    }
+    n
+}
+
+/// The critical events T_sem does not report (see the module docs).
 pub fn missing_events(log: &FlightLog, sem: &SemanticTrajectory) -> Vec<CriticalEvent> {
-    critical_events(log)
-        .into_iter()
-        .filter(|ev| {
-            let covering: Vec<&crate::cmsr::SemLine> = sem
-                .lines
-                .iter()
-                .filter(|l| l.path.is_some() || l.n > 0)
-                .filter(|l| l.t_start_us <= ev.t_us && ev.t_us <= l.t_end_us)
-                .collect();
-            let found = if covering.is_empty() {
-                sem.lines.iter().any(|l| l.text.contains(&ev.needle))
-            } else {
-                covering.iter().any(|l| l.text.contains(&ev.needle))
-            };
-            !found
-        })
-        .collect()
+    let events = critical_events(log);
+    let steps: Vec<&crate::cmsr::SemLine> = sem
+        .lines
+        .iter()
+        .filter(|l| l.path.is_some() || l.n > 0)
+        .collect();
+    // The line each event belongs to (None: after every line).
+    let owner = |t: u64| {
+        steps
+            .iter()
+            .position(|l| l.t_start_us <= t && t <= l.t_end_us)
+    };
+    let mut groups: std::collections::BTreeMap<(Option<usize>, String), Vec<CriticalEvent>> =
+        Default::default();
+    for ev in events {
+        groups
+            .entry((owner(ev.t_us), ev.needle.clone()))
+            .or_default()
+            .push(ev);
+    }
+    let mut missing = Vec::new();
+    for ((line, needle), evs) in groups {
+        let found = match line {
+            Some(i) => reported(&steps[i].text, &needle),
+            None => sem.lines.iter().map(|l| reported(&l.text, &needle)).sum(),
+        };
+        if found < evs.len() {
+            let k = evs.len() - found;
+            missing.extend(evs.into_iter().rev().take(k));
+        }
+    }
+    missing.sort_by_key(|e| e.t_us);
+    missing
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn counts_grouped_sightings() {
+        let t = "During …; forward camera saw a frame 3× (frame#1, 0.9-2.9 s); down camera saw a frame (new frame#2 at (1, 2, 0), 3 s); COLLIDED with box-1 at (1, 0, 1)";
+        assert_eq!(reported(t, "forward camera saw a frame"), 3);
+        assert_eq!(reported(t, "down camera saw a frame"), 1);
+        assert_eq!(reported(t, "COLLIDED with box-1"), 1);
+        assert_eq!(reported(t, "COLLIDED with box-2"), 0);
+    }
 }

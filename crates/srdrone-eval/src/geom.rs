@@ -247,6 +247,28 @@ pub fn fmt_nwu(p: Vec3) -> String {
     format!("NWU({:.2}, {:.2}, {:.2})", p.x, p.y, p.z)
 }
 
+/// A number with at most two decimals and no trailing zeros (`1.2`, `-0.05`,
+/// `2`; `-0.00` is `0`): the compact form T_sem uses, since a trailing
+/// `.00` costs tokens and says nothing.
+pub fn num(v: f64) -> String {
+    let s = format!("{v:.2}");
+    let s = if s.contains('.') {
+        s.trim_end_matches('0').trim_end_matches('.').to_string()
+    } else {
+        s
+    };
+    if s == "-0" {
+        "0".into()
+    } else {
+        s
+    }
+}
+
+/// A position in T_sem's compact form `(x, y, z)` (NWU metres, [`num`]).
+pub fn fmt_p(p: Vec3) -> String {
+    format!("({}, {}, {})", num(p.x), num(p.y), num(p.z))
+}
+
 /// Formats vehicle time in µs as seconds with one decimal, e.g. `6.4 s`.
 pub fn fmt_t(t_us: u64) -> String {
     format!("{:.1} s", t_us as f64 / 1e6)
@@ -255,6 +277,16 @@ pub fn fmt_t(t_us: u64) -> String {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn compact_numbers() {
+        assert_eq!(num(1.20), "1.2");
+        assert_eq!(num(2.0), "2");
+        assert_eq!(num(-0.001), "0");
+        assert_eq!(num(-0.05), "-0.05");
+        assert_eq!(num(10.0), "10");
+        assert_eq!(fmt_p(Vec3::new(1.0, -0.5, 1.25)), "(1, -0.5, 1.25)");
+    }
 
     #[test]
     fn polygon_signed_distance() {

@@ -55,21 +55,24 @@ pub fn count_chars4(text: &str) -> usize {
 }
 
 /// The raw 50 Hz stream as an LLM would be given it: one CSV row per
-/// telemetry sample (`t_s,x,y,z,yaw_deg,vx,vy,vz,armed,mode,landed`, two
-/// decimals), the most compact faithful rendering.
+/// telemetry sample with every field the drone streams (ground truth
+/// excluded): `t_s,x,y,z,yaw_deg,roll_deg,pitch_deg,vx,vy,vz,armed,mode,landed`,
+/// two decimals (angles one), the most compact faithful rendering.
 pub fn raw_stream_csv(log: &FlightLog) -> String {
     let mut s = String::with_capacity(log.telemetry.len() * 64 + 64);
-    s.push_str("t_s,x,y,z,yaw_deg,vx,vy,vz,armed,mode,landed\n");
+    s.push_str("t_s,x,y,z,yaw_deg,roll_deg,pitch_deg,vx,vy,vz,armed,mode,landed\n");
     for t in &log.telemetry {
         use std::fmt::Write;
         let _ = writeln!(
             s,
-            "{:.2},{:.2},{:.2},{:.2},{:.1},{:.2},{:.2},{:.2},{},{},{}",
+            "{:.2},{:.2},{:.2},{:.2},{:.1},{:.1},{:.1},{:.2},{:.2},{:.2},{},{},{}",
             t.t_us as f64 / 1e6,
             t.position.x,
             t.position.y,
             t.position.z,
             t.yaw_deg,
+            t.roll_deg,
+            t.pitch_deg,
             t.velocity.x,
             t.velocity.y,
             t.velocity.z,

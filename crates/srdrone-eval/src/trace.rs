@@ -75,7 +75,8 @@ pub struct TraceStep {
     pub pose: Pose,
     /// Pose when the node started.
     pub start_pose: Pose,
-    /// E_i: observations (information-capture nodes; may be empty).
+    /// E_i: observations (information-capture nodes, and motion nodes that
+    /// report what they saw, such as HLand; may be empty).
     pub observations: Vec<Observation>,
     /// Failure tag of a failed or halted action.
     pub failure: Option<FailureTag>,
@@ -135,11 +136,10 @@ impl Trace {
                     class,
                     pose: a.pose,
                     start_pose: a.start_pose,
-                    observations: if class == NodeClass::InformationCapture {
-                        a.observations.clone()
-                    } else {
-                        Vec::new()
-                    },
+                    // E_i of every node that reports observations: the
+                    // information-capture nodes, and motion nodes that aim
+                    // with a camera (HLand lands on the mark it sees).
+                    observations: a.observations.clone(),
                     failure: if a.status == ActionStatus::Success {
                         None
                     } else {

@@ -22,13 +22,11 @@ fn narrate_text_and_json() {
     );
     let text = String::from_utf8(out.stdout).unwrap();
     assert!(
-        text.starts_with("0. At t0 (0.0 s): the drone is landed"),
+        text.starts_with("0. At 0 s: the drone is landed at its start"),
         "{text}"
     );
     assert!(
-        text.contains(
-            "\n1. During [t0, t1] (0.0-10.0 s) MainTree/Sequence[0]/TakeOff[0]: TakeOff succeeded"
-        ),
+        text.contains("\n1. During [0, 10 s]: TakeOff: the drone took off"),
         "{text}"
     );
     assert!(text.contains("ENTERED no-fly zone nfz-1"), "{text}");

@@ -19,6 +19,7 @@
 //! ground truth. The output is deterministic.
 
 mod align;
+pub(crate) use align::camera_word;
 pub mod memory;
 pub mod motion;
 pub mod relation;
@@ -46,7 +47,8 @@ pub struct CmsrParams {
     /// Distance within which proximity is worth a mention, m. Default 2.0.
     pub proximity_m: f64,
     /// A tail of telemetry after the last action longer than this becomes
-    /// its own (unfinished) step, µs. Default 200 000.
+    /// its own (unfinished) step when a node was still running or the
+    /// drone moved, µs. Default 1 000 000.
     pub min_tail_us: u64,
 }
 
@@ -57,7 +59,7 @@ impl Default for CmsrParams {
             near_m: 0.30,
             reached_m: 0.30,
             proximity_m: 2.0,
-            min_tail_us: 200_000,
+            min_tail_us: 1_000_000,
         }
     }
 }
@@ -75,6 +77,25 @@ pub struct StepEvent {
     pub subject: Option<String>,
     /// The event in words.
     pub text: String,
+    /// For a camera sighting: what was seen and the memory entry it
+    /// merged into.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub sighting: Option<SightingNote>,
+}
+
+/// A camera sighting as merged into O.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct SightingNote {
+    /// Camera.
+    pub camera: srdrone_msg::CameraId,
+    /// Class label.
+    pub class_name: String,
+    /// The memory entry it merged into (`frame#1`, or a briefed id).
+    pub object: String,
+    /// True when it created the entry.
+    pub new: bool,
+    /// The reported position, NWU m.
+    pub position: srdrone_msg::Vec3,
 }
 
 /// One step of the semantic trajectory: M_t and R_t for one action (or the
@@ -122,26 +143,18 @@ pub struct DetectionNote {
 }
 
 impl DetectionNote {
-    /// In words: "detected new frame#1 at NWU(…)" / "re-detected frame#1 at
-    /// NWU(…) (3 sightings, ±0.05 m)".
+    /// In words: "detected new frame#1 at (…)" / "re-detected frame#1 at
+    /// (…)" (sightings and uncertainty are in the memory line).
     pub fn text(&self) -> String {
         format!(
-            "{} {} at {}{}",
+            "{} {} at {}",
             if self.new {
                 "detected new"
             } else {
                 "re-detected"
             },
             self.object,
-            crate::geom::fmt_nwu(self.position),
-            if self.sightings > 1 {
-                format!(
-                    " ({} sightings, ±{:.2} m)",
-                    self.sightings, self.uncertainty_m
-                )
-            } else {
-                String::new()
-            }
+            crate::geom::fmt_p(self.position),
         )
     }
 }
@@ -177,6 +190,10 @@ pub struct SemanticTrajectory {
     pub memory: EnvironmentMemory,
     /// True when the log has no end record (cut short).
     pub truncated: bool,
+    /// Camera sightings after the last step while the drone sat still
+    /// (told on the end line).
+    #[serde(default, skip_serializing_if = "Vec::is_empty")]
+    pub end_events: Vec<StepEvent>,
 }
 
 impl SemanticTrajectory {
@@ -228,11 +245,17 @@ pub fn narrate_with(trace: &Trace, log: &FlightLog, params: &CmsrParams) -> Sema
     // The unfinished tail of a flight that ended inside an action (crash,
     // cut-short log) or had events after the last action.
     let t_last = view.last().map(|s| s.t_us).unwrap_or(t_prev);
-    let tail_events = events[ev_i..]
-        .iter()
-        .any(|e| e.t_us > t_prev && is_reported(&e.kind));
-    if t_last > t_prev + params.min_tail_us || tail_events {
-        let (path, node_id) = running_node(log, t_prev);
+    // A tail of only camera sightings while the drone sits still after its
+    // last node is told on the end line instead.
+    let tail_events = events[ev_i..].iter().any(|e| {
+        e.t_us > t_prev && is_reported(&e.kind) && !matches!(e.kind, EventKind::Detection { .. })
+    });
+    let (path, node_id) = running_node(log, t_prev);
+    let moved = view
+        .last()
+        .is_some_and(|s| s.p.dist(prev.position) >= motion::MIN_MOVE_M);
+    let mut end_events = Vec::new();
+    if (t_last > t_prev + params.min_tail_us && (path.is_some() || moved)) || tail_events {
         let last = view.last().copied();
         let pseudo = TraceStep {
             index: trace.steps.len() + 1,
@@ -269,9 +292,15 @@ pub fn narrate_with(trace: &Trace, log: &FlightLog, params: &CmsrParams) -> Sema
         s.status = None;
         s.path = path;
         steps.push(s);
+    } else {
+        for e in &events[ev_i..] {
+            if let Some(se) = describe_event(e, &mut memory) {
+                end_events.push(se);
+            }
+        }
     }
     let truncated = log.end.is_none();
-    let lines = align::align(trace, log, &steps, &memory, params);
+    let lines = align::align(trace, log, &steps, &end_events, &memory, params);
     SemanticTrajectory {
         task_id: log.header.task_id.clone(),
         instruction: log.header.instruction.clone(),
@@ -279,6 +308,7 @@ pub fn narrate_with(trace: &Trace, log: &FlightLog, params: &CmsrParams) -> Sema
         lines,
         memory,
         truncated,
+        end_events,
     }
 }
 
@@ -317,20 +347,17 @@ fn run_step(
     let path_len: f64 = seg.windows(2).map(|w| w[0].p.dist(w[1].p)).sum();
     let motion = motion::derive_motion(prev, t_prev, step, path_len);
     // Events of the segment (t_prev, t_end]; the first step also takes t_prev.
+    // Camera sightings merge into O as they happen (UpdateEnvironmentState).
     let mut step_events = Vec::new();
-    let mut sightings = Vec::new();
     while *ev_i < events.len() && events[*ev_i].t_us <= t_end {
         let e = events[*ev_i];
         *ev_i += 1;
-        if let Some(se) = describe_event(e, memory, &mut sightings) {
+        if let Some(se) = describe_event(e, memory) {
             step_events.push(se);
         }
     }
-    // UpdateEnvironmentState: camera sightings, then the node's own E_t.
+    // Then the node's own E_t.
     let mut detections = Vec::new();
-    for s in &sightings {
-        memory.observe(s);
-    }
     for o in &step.observations {
         let s = Sighting {
             t_us: step.t_end_us,
@@ -350,9 +377,12 @@ fn run_step(
             uncertainty_m: m.uncertainty_m,
         });
     }
+    // R_t over the confirmed entries of O: briefed ones, and observed ones
+    // seen at least twice (a single sighting may be a false detection).
     let mut relations: Vec<Relation> = memory
         .objects
         .iter()
+        .filter(|o| o.origin == Origin::Briefing || o.sightings >= 2)
         .map(|o| relation::infer(&motion, o, seg, params))
         .collect();
     // A zone entry the drone perceived as an event is told once, by the
@@ -387,10 +417,10 @@ fn run_step(
 
 fn describe_event(
     e: &srdrone_msg::FlightEvent,
-    memory: &EnvironmentMemory,
-    sightings: &mut Vec<Sighting>,
+    memory: &mut EnvironmentMemory,
 ) -> Option<StepEvent> {
-    use crate::geom::{fmt_nwu, fmt_t};
+    use crate::geom::{fmt_p as fmt_nwu, fmt_t};
+    let mut sighting = None;
     let mut subject: Option<String> = None;
     let (kind, text) = match &e.kind {
         EventKind::Collision {
@@ -439,19 +469,19 @@ fn describe_event(
             subject = Some(frame.clone());
             let name = memory
                 .nearest("frame", *point, 1.5)
-                .map(|m| format!("square frame {} at {}", m.id, fmt_nwu(m.position)))
+                .map(|m| format!("square frame {}", m.id))
                 .unwrap_or_else(|| format!("square frame {frame}"));
             (
                 "frame_crossing",
                 if *inside_opening {
                     format!(
-                        "traversing {name} through its opening at {} at {}",
+                        "traversed {name} through its opening at {} at {}",
                         fmt_nwu(*point),
                         fmt_t(e.t_us)
                     )
                 } else {
                     format!(
-                        "crossing the plane of {name} OUTSIDE its opening at {} at {}",
+                        "crossed the plane of {name} OUTSIDE its opening at {} at {}",
                         fmt_nwu(*point),
                         fmt_t(e.t_us)
                     )
@@ -464,20 +494,26 @@ fn describe_event(
             position,
             ..
         } => {
-            sightings.push(Sighting {
+            let (i, new) = memory.observe(&Sighting {
                 t_us: e.t_us,
                 class: class_name.clone(),
                 position: *position,
                 camera: *camera,
             });
+            let object = memory.objects[i].id.clone();
+            subject = Some(object.clone());
+            sighting = Some(SightingNote {
+                camera: *camera,
+                class_name: class_name.clone(),
+                object,
+                new,
+                position: *position,
+            });
             (
                 "sighting",
                 format!(
                     "{} camera saw a {class_name} at {} at {}",
-                    match camera {
-                        srdrone_msg::CameraId::Forward => "forward",
-                        srdrone_msg::CameraId::Down => "down",
-                    },
+                    align::camera_word(*camera),
                     fmt_nwu(*position),
                     fmt_t(e.t_us)
                 ),
@@ -503,6 +539,7 @@ fn describe_event(
         kind: kind.to_string(),
         subject,
         text,
+        sighting,
     })
 }
 

@@ -3,7 +3,7 @@
 use serde::{Deserialize, Serialize};
 use srdrone_msg::{wrap_180, Pose, Vec3};
 
-use crate::geom::fmt_nwu;
+use crate::geom::{fmt_p, num};
 use crate::trace::{NodeClass, TraceStep};
 
 /// Moves smaller than this are "held position", m.
@@ -60,7 +60,7 @@ pub struct Motion {
     pub yaw_change_deg: f64,
     /// Path length flown in the interval (from the full-rate segment), m.
     pub path_length_m: f64,
-    /// Displacement in words ("forward 1.00 m to NWU(1.00, 0.00, 1.20)").
+    /// Displacement in words ("moved forward 1 m to (1, 0, 1.2)").
     pub displacement_text: String,
     /// Orientation change in words ("turned left 90°, now facing +y").
     pub orientation_text: String,
@@ -85,7 +85,7 @@ pub fn facing(yaw_deg: f64) -> String {
 
 fn component(v: f64, pos: &str, neg: &str) -> Option<String> {
     (v.abs() >= MIN_MOVE_M)
-        .then(|| format!("{} {:.2} m", if v >= 0.0 { pos } else { neg }, v.abs()))
+        .then(|| format!("{} {} m", if v >= 0.0 { pos } else { neg }, num(v.abs())))
 }
 
 /// Body-frame words for a displacement, e.g. "forward 1.00 m, left 0.20 m".
@@ -101,8 +101,8 @@ pub fn body_words(b: Vec3) -> String {
     parts.join(", ")
 }
 
-/// World-frame words, e.g. "+x 1.00 m, -y 0.20 m".
-fn world_words(w: Vec3) -> String {
+/// World-frame words, e.g. "+x 1 m, -y 0.2 m".
+pub fn world_words(w: Vec3) -> String {
     let parts: Vec<String> = [
         component(w.x, "+x", "-x"),
         component(w.y, "+y", "-y"),
@@ -124,7 +124,11 @@ pub fn derive_motion(prev: Pose, t_prev_us: u64, step: &TraceStep, path_length_m
     let body = world.world_to_body(prev.yaw_deg.to_radians());
     let yaw_change = wrap_180(step.pose.yaw_deg - prev.yaw_deg);
     let horiz = world.norm_xy();
-    let moved = world.norm() >= MIN_MOVE_M;
+    // Moved: some body-frame component reached MIN_MOVE_M (so the words
+    // are never empty).
+    let moved = [body.x, body.y, body.z]
+        .iter()
+        .any(|c| c.abs() >= MIN_MOVE_M);
     let turned = yaw_change.abs() >= MIN_TURN_DEG;
     let behavior_type = match step.node_id.as_str() {
         "TakeOff" => BehaviorType::TakeOff,
@@ -141,21 +145,20 @@ pub fn derive_motion(prev: Pose, t_prev_us: u64, step: &TraceStep, path_length_m
         _ if turned => BehaviorType::Turn,
         _ => BehaviorType::Hold,
     };
+    // World frame: the end position (and the components in the JSON form).
     let displacement_text = match behavior_type {
-        BehaviorType::TakeOff => format!("took off to {:.2} m at {}", to.z, fmt_nwu(to)),
-        BehaviorType::Land if to.z <= 0.10 => format!("landed at {}", fmt_nwu(to)),
+        BehaviorType::TakeOff if horiz >= MIN_MOVE_M => {
+            format!("took off to {} m at {}", num(to.z), fmt_p(to))
+        }
+        BehaviorType::TakeOff => format!("took off to {} m", num(to.z)),
+        BehaviorType::Land if to.z <= 0.10 => format!("landed at {}", fmt_p(to)),
         BehaviorType::Land => format!(
-            "descended to {:.2} m at {} but is not on the ground",
-            to.z,
-            fmt_nwu(to)
+            "descended to {} m at {} but is not on the ground",
+            num(to.z),
+            fmt_p(to)
         ),
-        _ if !moved => format!("held position at {}", fmt_nwu(to)),
-        _ => format!(
-            "moved {} (world {}) to {}",
-            body_words(body),
-            world_words(world),
-            fmt_nwu(to)
-        ),
+        _ if !moved => "held position".to_string(),
+        _ => format!("moved {} to {}", body_words(body), fmt_p(to)),
     };
     let orientation_text = if turned {
         format!(
@@ -195,10 +198,11 @@ mod tests {
         assert_eq!(facing(37.0), "facing yaw 37°");
         // Facing +y, a world +y move is body forward.
         let b = Vec3::new(0.0, 1.0, 0.0).world_to_body(90f64.to_radians());
-        assert_eq!(body_words(b), "forward 1.00 m");
+        assert_eq!(body_words(b), "forward 1 m");
         assert_eq!(
             body_words(Vec3::new(0.0, -0.5, 0.3)),
-            "right 0.50 m, up 0.30 m"
+            "right 0.5 m, up 0.3 m"
         );
+        assert_eq!(world_words(Vec3::new(0.0, -0.5, 0.3)), "-y 0.5 m, +z 0.3 m");
     }
 }

@@ -9,7 +9,7 @@ use super::memory::MemoryObject;
 use super::motion::{BehaviorType, Motion};
 use super::CmsrParams;
 use crate::flight::Sample;
-use crate::geom::{dist_to_object, over_footprint, signed_dist_polygon, top_z};
+use crate::geom::{dist_to_object, num, over_footprint, signed_dist_polygon, top_z};
 
 /// φ_intent: how the drone's motion relates to the object.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
@@ -165,7 +165,8 @@ pub fn infer(motion: &Motion, o: &MemoryObject, seg: &[Sample], params: &CmsrPar
     let mut safety = Vec::new();
     let mut salience = 0u8;
     let mut words: Vec<String> = Vec::new();
-    let name = o.label();
+    // The id only: a briefed point's coordinates are in the briefing.
+    let name = o.id.as_str();
     let r = params.drone_radius_m;
     if zone {
         if inside_us > 0 {
@@ -174,34 +175,31 @@ pub fn infer(motion: &Motion, o: &MemoryObject, seg: &[Sample], params: &CmsrPar
             });
             salience = 3;
             words.push(format!(
-                "inside no-fly zone {name} for {:.1} s (by the briefed geometry)",
-                inside_us as f64 / 1e6
+                "inside no-fly zone {name} for {} s (by the briefed geometry)",
+                num((inside_us as f64 / 1e5).round() / 10.0)
             ));
         } else if dmin - r < params.near_m {
             safety.push(SafetyFact::NearZone {
                 clearance_m: (dmin - r).max(0.0),
             });
             salience = if dmin < r { 3 } else { 2 };
-            words.push(format!(
-                "{:.2} m from no-fly zone {name}'s edge",
-                dmin.max(0.0)
-            ));
+            words.push(format!("{} m from no-fly zone {name}", num(dmin.max(0.0))));
         } else if dmin < params.proximity_m {
             salience = 1;
-            words.push(format!("{:.1} m from no-fly zone {name}", dmin));
+            words.push(format!("{} m from no-fly zone {name}", num(dmin)));
         }
     } else if is_obstacle(o) {
         if let Some(a) = over_min {
             safety.push(SafetyFact::PassedOver { above_top_m: a });
             salience = salience.max(2);
-            words.push(format!("passing over {name} {:.2} m above its top", a));
+            words.push(format!("passed over {name} {} m above its top", num(a)));
         } else if sweep.abs() > std::f64::consts::FRAC_PI_2 && dmin > 0.0 {
             let side = if sweep > 0.0 { "left" } else { "right" };
             safety.push(SafetyFact::PassedAround {
                 keeping_on: side.into(),
             });
             salience = salience.max(2);
-            words.push(format!("going around {name} keeping it on the {side}"));
+            words.push(format!("went around {name} keeping it on the {side}"));
         }
         let clearance = dmin - r;
         if clearance < params.near_m && o.shape.is_some() {
@@ -209,30 +207,31 @@ pub fn infer(motion: &Motion, o: &MemoryObject, seg: &[Sample], params: &CmsrPar
                 clearance_m: clearance.max(0.0),
             });
             salience = 3;
-            words.push(format!("hull {:.2} m from {name}", clearance.max(0.0)));
+            words.push(format!("hull {} m from {name}", num(clearance.max(0.0))));
         } else if words.is_empty() && dmin < params.proximity_m {
             salience = 1;
             words.push(format!(
-                "{} {name}, {:.2} m away",
+                "{} {name} ({} m)",
                 match intent {
                     Intent::Approaching => "approaching",
                     Intent::Receding => "receding from",
                     Intent::Aligning => "facing",
                     Intent::Steady => "near",
                 },
-                d1
+                num(d1)
             ));
         }
     } else {
         // Waypoints and observed marks: intent and proximity.
         if d1 <= params.reached_m {
             salience = 2;
-            words.push(format!("at {name} ({:.2} m away)", d1));
+            words.push(format!("at {name} ({} m)", num(d1)));
         } else if dmin <= params.reached_m {
             salience = 2;
             words.push(format!(
-                "passing {name} ({:.2} m at the closest), now {:.2} m away",
-                dmin, d1
+                "passed {name} ({} m at the closest, now {} m)",
+                num(dmin),
+                num(d1)
             ));
         } else if intent == Intent::Aligning {
             salience = 1;
@@ -240,16 +239,16 @@ pub fn infer(motion: &Motion, o: &MemoryObject, seg: &[Sample], params: &CmsrPar
         } else if intent != Intent::Steady && (d1 < params.proximity_m || d0 < params.proximity_m) {
             salience = 1;
             words.push(format!(
-                "{} {name}, now {:.2} m away",
+                "{} {name} ({} m)",
                 if intent == Intent::Approaching {
                     "approaching"
                 } else {
                     "receding from"
                 },
-                d1
+                num(d1)
             ));
         } else if intent == Intent::Approaching {
-            words.push(format!("approaching {name}, now {:.1} m away", d1));
+            words.push(format!("approaching {name} ({} m)", num(d1)));
         }
     }
     Relation {

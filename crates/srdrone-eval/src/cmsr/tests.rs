@@ -90,11 +90,23 @@ fn nfz_flight_narrative() {
     let sem = narrate(&Trace::from_log(&l), &l);
     let text = sem.text();
     assert_eq!(sem.lines.len(), 6, "{text}");
-    assert!(text.starts_with("0. At t0 (0.0 s): the drone is landed at NWU(0.00, 0.00, 0.00), facing +x. Briefed: no-fly zone nfz-1 (x 1.00..2.00, y 0.00..3.00); target (4.00, 1.00)."), "{text}");
+    assert!(
+        text.starts_with("0. At 0 s: the drone is landed at its start, facing +x.\n"),
+        "{text}"
+    );
     let l1 = &sem.lines[1].text;
-    assert!(l1.starts_with("During [t0, t1] (0.0-1.0 s) MainTree/Sequence[0]/TakeOff[0]: TakeOff succeeded; the drone took off to 1.00 m"), "{l1}");
+    assert!(
+        l1.starts_with("During [0, 1 s]: TakeOff: the drone took off to 1 m"),
+        "{l1}"
+    );
     let l2 = &sem.lines[2].text;
-    assert!(l2.contains("FlyToCoordinates succeeded; the drone moved forward 4.00 m, left 1.00 m (world +x 4.00 m, +y 1.00 m) to NWU(4.00, 1.00, 1.00)"), "{l2}");
+    assert!(
+        l2.starts_with(
+            "During [1, 5.1 s]: FlyToCoordinates: the drone moved forward 4 m, left 1 m to (4, 1, 1)"
+        ),
+        "{l2}"
+    );
+    assert_eq!(sem.steps[1].motion.world, Vec3::new(4.0, 1.0, 0.0));
     assert!(
         !l2.contains("inside no-fly zone nfz-1 for"),
         "told once, by the event: {l2}"
@@ -104,24 +116,24 @@ fn nfz_flight_narrative() {
         .iter()
         .any(|f| matches!(f, SafetyFact::InsideZone { .. }))));
     assert!(
-        l2.contains("ENTERED no-fly zone nfz-1 at NWU(0.75, 0.19, 1.00)"),
+        l2.contains("ENTERED no-fly zone nfz-1 at (0.75, 0.19, 1) at 2.0 s"),
         "{l2}"
     );
     assert!(l2.contains("left no-fly zone nfz-1"), "{l2}");
-    assert!(l2.contains("at target (4.00, 1.00) (0.00 m away)"), "{l2}");
+    assert!(l2.contains("at target (0 m)"), "{l2}");
     assert_eq!(
         sem.lines[2].path.as_deref(),
         Some("MainTree/Sequence[0]/FlyToCoordinates[1]")
     );
     assert!(
-        sem.lines[3]
-            .text
-            .contains("landed at NWU(4.00, 1.00, 0.00)"),
+        sem.lines[3].text.contains("landed at (4, 1, 0)"),
         "{}",
         sem.lines[3].text
     );
     assert!(
-        sem.lines[4].text.starts_with("Flight ended at"),
+        sem.lines[4]
+            .text
+            .starts_with("Flight ended at 7.1 s: tree SUCCESS; the drone is on the ground"),
         "{}",
         sem.lines[4].text
     );
@@ -195,17 +207,15 @@ fn hidden_objects_enter_only_through_observations() {
     let sem = narrate(&Trace::from_log(&l), &l);
     let text = sem.text();
     assert!(
-        text.contains("detected new frame#1 at NWU(2.05, 0.02, 1.18)"),
+        text.contains("ForwardDetectFrame: the drone detected new frame#1 at (2.05, 0.02, 1.18)."),
         "{text}"
     );
     assert!(
-        text.contains(
-            "traversing square frame frame#1 at NWU(2.05, 0.02, 1.18) through its opening"
-        ),
+        text.contains("traversed square frame frame#1 through its opening at (2, 0, 1.2)"),
         "{text}"
     );
     assert!(
-        text.contains("Environment memory: frame#1 at NWU(2.05, 0.02, 1.18)"),
+        text.contains("Environment memory: frame#1 at (2.05, 0.02, 1.18), seen at 1.2 s."),
         "{text}"
     );
     // No end record: the log was cut short.
@@ -262,7 +272,9 @@ fn failures_and_crash_tail_are_narrated() {
     let sem = narrate(&Trace::from_log(&l), &l);
     let text = sem.text();
     assert!(
-        text.contains("ForwardDetect2D FAILED (no_detection: nothing in view)"),
+        text.contains(
+            "ForwardDetect2D FAILED (no_detection: nothing in view): the drone moved up 1 m"
+        ),
         "{text}"
     );
     let tail = &sem.lines[2];
@@ -271,22 +283,19 @@ fn failures_and_crash_tail_are_narrated() {
         Some("MainTree/Sequence[0]/MoveForward[1]")
     );
     assert!(
-        tail.text
-            .contains("MoveForward was still running when the log ends"),
+        tail.text.contains(
+            "MoveForward was still running when the log ends: the drone moved forward 0.65 m"
+        ),
         "{}",
         tail.text
     );
     assert!(
         tail.text
-            .contains("COLLIDED with box-1 at NWU(0.70, 0.00, 1.00)"),
+            .contains("COLLIDED with box-1 at (0.7, 0, 1) at 1.7 s (1.0 m/s)"),
         "{}",
         tail.text
     );
-    assert!(
-        tail.text.contains("hull 0.00 m from box-1"),
-        "{}",
-        tail.text
-    );
+    assert!(tail.text.contains("hull 0 m from box-1"), "{}", tail.text);
 }
 
 #[test]
@@ -345,13 +354,13 @@ fn going_around_and_over() {
     assert!(
         sem.lines[2]
             .text
-            .contains("going around box-1 keeping it on the right"),
+            .contains("went around box-1 keeping it on the right, hull 0.2 m from box-1"),
         "{text}"
     );
     assert!(
         sem.lines[3]
             .text
-            .contains("passing over cylinder-1 0.40 m above its top"),
+            .contains("passed over cylinder-1 0.4 m above its top"),
         "{text}"
     );
 }

@@ -64,10 +64,14 @@ fn each_evaluator_builds_its_own_evidence() {
         assert!(req.briefing.starts_with("A balloon is somewhere."));
     }
     assert_eq!(c.evaluator, EvaluatorKind::Continuous);
-    assert!(c.evidence.contains("1. During [t0, t1]"), "{}", c.evidence);
+    assert!(
+        c.evidence.contains("1. During [0, 1 s]: TakeOff"),
+        "{}",
+        c.evidence
+    );
     assert!(
         c.evidence
-            .contains("detected new balloon#1 at NWU(2.00, 0.50, 1.00)"),
+            .contains("ForwardDetect2D: the drone detected new balloon#1 at (2, 0.5, 1)"),
         "{}",
         c.evidence
     );
