@@ -2,14 +2,15 @@
 //! the whole CLI: the timed run documented in the README.
 //!
 //! ```text
-//! cargo run --release -p srdrone-bench --example suite -- [--build] [--out DIR] [--trials N] [--jobs N]
+//! cargo run --release -p srdrone-bench --example suite -- [--build | --build-pool] [--out DIR] [--trials N] [--jobs N]
 //! ```
 
 use std::path::{Path, PathBuf};
 use std::time::Instant;
 
 use srdrone_bench::{
-    build_experience, load_tasks, run_suite, write_report, Method, ReportMeta, SuiteSpec,
+    build_experience, build_pool, load_tasks, read_pool, run_suite, write_report, Method,
+    ReportMeta, SuiteSpec,
 };
 
 fn main() {
@@ -18,6 +19,7 @@ fn main() {
     let mut trials = 10u32;
     let mut jobs = 2usize;
     let mut build = false;
+    let mut build_pool_only = false;
     let mut paths = true;
     while let Some(a) = args.next() {
         match a.as_str() {
@@ -25,6 +27,7 @@ fn main() {
             "--trials" => trials = args.next().and_then(|s| s.parse().ok()).unwrap_or(trials),
             "--jobs" => jobs = args.next().and_then(|s| s.parse().ok()).unwrap_or(jobs),
             "--build" => build = true,
+            "--build-pool" => build_pool_only = true,
             "--no-paths" => paths = false,
             other => {
                 eprintln!("unknown argument {other}");
@@ -36,6 +39,18 @@ fn main() {
     let profiles = root.join("profiles");
     let reasoner = srdrone_offline::OfflineReasoner::new();
     let export = root.join("data/bench/experience.jsonl");
+    if build_pool_only {
+        let train = load_tasks(&root.join("tasks/train"), None, Some(&profiles)).expect("train");
+        let pool = build_pool(
+            &train,
+            1000,
+            &root.join("tasks/train/plans"),
+            &root.join("data/bench/train_pool.jsonl"),
+        )
+        .expect("pool");
+        println!("{} training tasks with gold flat plans", pool.len());
+        return;
+    }
     if build {
         let train = load_tasks(&root.join("tasks/train"), None, Some(&profiles)).expect("train");
         let t = Instant::now();
@@ -59,9 +74,11 @@ fn main() {
     }
     let tasks = load_tasks(&root.join("tasks"), None, Some(&profiles)).expect("tasks");
     let exp = std::fs::read(&export).ok();
+    let pool = read_pool(&root.join("data/bench/train_pool.jsonl")).expect("pool");
     let spec = SuiteSpec {
         trials,
         jobs,
+        pool,
         ..SuiteSpec::default()
     };
     let t = Instant::now();

@@ -6,14 +6,9 @@ use std::time::Instant;
 use serde::{Deserialize, Serialize};
 use srdrone_bt::manifest::Manifest;
 use srdrone_drone::{ExecOptions, Profile};
-use srdrone_eval::OracleVerdict;
 use srdrone_msg::{ActionStatus, FlightLog, Task};
-use srdrone_reason::{
-    modify_with_repair, plan_with_repair, CallRecord, Diagnosis, Layer, ModifyRequest, PlanRequest,
-    Reasoner, RetrievedExperience, StrategySpace, UsageTotals,
-};
+use srdrone_reason::{Layer, Reasoner, RetrievedExperience, UsageTotals};
 use srdrone_refine::experience::TaskUnit;
-use srdrone_refine::validators::{apply_modification, check_plan};
 use srdrone_refine::{
     run_loop, ExperienceBase, FlightExecutor, LoopConfig, LoopContext, Mission, RunReport,
 };
@@ -117,17 +112,23 @@ pub struct SimExecutor<'a> {
     pub flights: u32,
 }
 
+/// The executor options of every benchmark flight of `task` with world
+/// `seed` (behaviour trees, MiniSpec programs and continued flights alike).
+pub fn exec_options(task: &BenchTask, seed: u64) -> ExecOptions {
+    ExecOptions {
+        seed,
+        profile: Some(task.profile.clone()),
+        record_transitions: false,
+        ..ExecOptions::default()
+    }
+}
+
 impl<'a> SimExecutor<'a> {
     /// An executor for `task` with world seed `seed`.
     pub fn new(task: &'a BenchTask, seed: u64) -> Self {
         SimExecutor {
             task,
-            opts: ExecOptions {
-                seed,
-                profile: Some(task.profile.clone()),
-                record_transitions: false,
-                ..ExecOptions::default()
-            },
+            opts: exec_options(task, seed),
             flights: 0,
         }
     }
@@ -198,6 +199,14 @@ pub struct EpisodeResult {
     /// The evaluator's evidence of the last flight (T_sem for `srdrone`),
     /// kept for failure examples (at most 6 000 characters).
     pub last_evidence: String,
+    /// ChatFly: the MiniSpec program flown (empty for other methods).
+    #[serde(default, skip_serializing_if = "String::is_empty")]
+    pub program: String,
+    /// LLM-Planner(-HLP): the plans flown one after another in the
+    /// episode's one continued flight (re-plans continue from the current
+    /// state), in order.
+    #[serde(default, skip_serializing_if = "Vec::is_empty")]
+    pub segments: Vec<String>,
 }
 
 impl EpisodeResult {
@@ -238,6 +247,8 @@ pub struct EpisodeEnv<'a> {
     pub max_refinements: u32,
     /// Experiences retrieved (k of kNN).
     pub k: usize,
+    /// The training pool with gold flat plans (LLM-Planner's examples).
+    pub pool: &'a [crate::flat::PoolEntry],
 }
 
 const EVIDENCE_KEEP: usize = 6000;
@@ -291,6 +302,8 @@ pub fn run_episode(
         wall_ms: 0.0,
         last_plan: String::new(),
         last_evidence: String::new(),
+        program: String::new(),
+        segments: Vec::new(),
     };
     match method.driver() {
         Driver::Loop {
@@ -329,22 +342,25 @@ pub fn run_episode(
             )?;
             fill_from_report(&mut result, &report);
         }
+        Driver::MiniSpec => {
+            crate::baselines::chatfly_episode(&mut result, task, seed, env, &oracle)?;
+        }
         Driver::Static { retrieve } => {
             let exps = if retrieve {
                 retrieve_examples(env, task)?
             } else {
                 Vec::new()
             };
-            static_or_replan(&mut result, task, &mut exec, &oracle, env, exps, 0)?;
+            crate::baselines::planner_episode(&mut result, task, seed, env, &oracle, exps, 0)?;
         }
         Driver::ReplanOnFailure => {
             let exps = retrieve_examples(env, task)?;
-            static_or_replan(
+            crate::baselines::planner_episode(
                 &mut result,
                 task,
-                &mut exec,
-                &oracle,
+                seed,
                 env,
+                &oracle,
                 exps,
                 env.max_refinements,
             )?;
@@ -448,144 +464,33 @@ pub fn explicit_failure(log: &FlightLog) -> Option<String> {
     }
 }
 
-#[allow(clippy::too_many_arguments)]
-fn static_or_replan(
-    result: &mut EpisodeResult,
-    task: &BenchTask,
-    exec: &mut SimExecutor<'_>,
-    oracle: &dyn Fn(&FlightLog) -> OracleVerdict,
-    env: &EpisodeEnv<'_>,
-    experiences: Vec<RetrievedExperience>,
-    max_replans: u32,
-) -> Result<(), BenchError> {
-    let manifest = &task.mission.manifest;
-    let mut calls: Vec<CallRecord> = Vec::new();
-    let req = PlanRequest {
-        instruction: task.mission.instruction.clone(),
-        briefing: task.mission.briefing.clone(),
-        manifest: manifest.clone(),
-        experiences: experiences.clone(),
-        profile: task.mission.profile.clone(),
-        notes: String::new(),
-        previous: vec![],
-    };
-    let validator = |xml: &str| check_plan(xml, manifest).map(|_| ());
-    // Static methods get one attempt: a plan that fails validation is an
-    // invalid plan, not repaired (max_repairs = 0).
-    let repairs = if max_replans == 0 { 0 } else { 2 };
-    let mut doc = match plan_with_repair(env.reasoner, &req, &validator, repairs) {
-        Ok(p) => {
-            calls.extend(p.records);
-            result.invalid_plans += p.rejected.len() as u32;
-            match check_plan(&p.value.xml, manifest) {
-                Ok(d) => d,
-                Err(issues) => {
-                    result.invalid_plans += 1;
-                    result.no_valid_plan = true;
-                    result.stop = "no_valid_plan".into();
-                    result.stop_detail = format!("{issues:?}");
-                    result.usage = UsageTotals::of(calls.iter());
-                    return Ok(());
-                }
-            }
-        }
-        Err(e) => {
-            let invalid = matches!(e.error, srdrone_reason::ReasonerError::InvalidPlan { .. });
-            if invalid {
-                result.invalid_plans += e.records.len().max(1) as u32;
-                result.stop = "no_valid_plan".into();
-            } else {
-                result.stop = "reasoner_error".into();
-            }
-            result.no_valid_plan = true;
-            result.stop_detail = e.error.to_string();
-            calls.extend(e.records);
-            result.usage = UsageTotals::of(calls.iter());
-            return Ok(());
-        }
-    };
-    result.stop = "budget".into();
-    for iteration in 0..=max_replans {
-        let xml = srdrone_bt::write::format(&doc);
-        let log = match exec.fly(&xml, iteration) {
-            Ok(l) => l,
-            Err(e) => {
-                result.stop = "flight_error".into();
-                result.stop_detail = e;
-                break;
-            }
-        };
-        let o = oracle(&log);
-        let signal = explicit_failure(&log);
-        let flight_s = log
-            .telemetry
-            .last()
-            .map(|s| s.t_us as f64 / 1e6)
-            .unwrap_or(0.0);
-        result.flights.push(FlightSummary {
-            iteration,
-            oracle_success: o.success,
-            oracle_reason: o.reason.clone(),
-            judged_success: if max_replans == 0 {
-                None
-            } else {
-                Some(signal.is_none())
-            },
-            explanation: signal.clone().unwrap_or_default(),
-            flight_s,
-        });
-        result.last_plan = xml.clone();
-        result.last_evidence = signal.clone().unwrap_or_default();
-        if max_replans == 0 {
-            result.stop = "static".into();
-            break;
-        }
-        let Some(signal) = signal else {
-            result.stop = "no_failure_signal".into();
-            break;
-        };
-        if iteration == max_replans {
-            break;
-        }
-        // Re-plan from the failure signal.
-        let strategy = StrategySpace::full(manifest.clone());
-        let mreq = ModifyRequest {
-            instruction: task.mission.instruction.clone(),
-            tree_xml: xml.clone(),
-            diagnosis: Diagnosis::ExplanationOnly {
-                explanation: signal,
-            },
-            strategy: strategy.clone(),
-            experiences: experiences.clone(),
-            node_paths: srdrone_bt::edit::node_paths(&doc),
-            previous: vec![],
-        };
-        let cur = doc.clone();
-        let allowed = strategy.allowed_operations.clone();
-        let mval = |m: &srdrone_reason::Modification| {
-            apply_modification(&cur, m, manifest, &allowed).map(|_| ())
-        };
-        match modify_with_repair(env.reasoner, &mreq, &mval, 2) {
-            Ok(m) => {
-                calls.extend(m.records);
-                result.invalid_plans += m.rejected.len() as u32;
-                match apply_modification(&doc, &m.value, manifest, &allowed) {
-                    Ok(d) => doc = d,
-                    Err(issues) => {
-                        result.stop = "no_valid_modification".into();
-                        result.stop_detail = format!("{issues:?}");
-                        break;
-                    }
-                }
-            }
-            Err(e) => {
-                calls.extend(e.records);
-                result.stop = "no_valid_modification".into();
-                result.stop_detail = e.error.to_string();
-                break;
-            }
-        }
+/// Re-flies the last flight of an episode the way its method flew it
+/// (MiniSpec through the interpreter, continued plans in one session, a
+/// tree through the executor), for pictures.
+pub fn refly(task: &BenchTask, r: &EpisodeResult) -> Result<FlightLog, String> {
+    if !r.program.is_empty() {
+        let cat = crate::chatfly::Catalogue::from_manifest(&task.mission.manifest);
+        return crate::chatfly::fly_program(&r.program, task, r.seed, &cat)
+            .map(|f| f.log)
+            .map_err(|e| e.to_string());
     }
-    result.usage = UsageTotals::of(calls.iter());
-    Ok(())
+    if r.segments.len() > 1 {
+        let mut s = srdrone_drone::SkillSession::sim(
+            &task.task,
+            &exec_options(task, r.seed),
+            &r.segments[0],
+        )
+        .map_err(|e| e.to_string())?;
+        for x in &r.segments {
+            if s.stopped().is_some() {
+                break;
+            }
+            s.run_tree(x).map_err(|e| e.to_string())?;
+        }
+        return Ok(s.finish_with(srdrone_bt::NodeStatus::Success, "episode finished"));
+    }
+    if r.last_plan.is_empty() {
+        return Err("no plan flew".into());
+    }
+    fly_plan(task, r.seed, &r.last_plan)
 }

@@ -27,8 +27,11 @@
 
 #![deny(missing_docs)]
 
+pub mod baselines;
+pub mod chatfly;
 pub mod episode;
 mod error;
+pub mod flat;
 pub mod method;
 pub mod metrics;
 pub mod paper;
@@ -37,12 +40,15 @@ pub mod runner;
 pub mod train;
 
 pub use episode::{
-    episode_key, explicit_failure, fly_plan, load_tasks, run_episode, BenchTask, EpisodeEnv,
-    EpisodeResult, FlightSummary, SimExecutor,
+    episode_key, exec_options, explicit_failure, fly_plan, load_tasks, refly, run_episode,
+    BenchTask, EpisodeEnv, EpisodeResult, FlightSummary, SimExecutor,
 };
 pub use error::BenchError;
+pub use flat::{read_pool, PoolEntry};
 pub use method::{Driver, Method};
 pub use metrics::{summarise, wilson, MethodSummary, Rate};
 pub use report::{failset_table, write_report, FailsetRow, ReportFiles, ReportMeta};
-pub use runner::{read_store, run_suite, Bounded, SuiteOutcome, SuiteSpec, RESULTS_FILE};
-pub use train::{build_experience, TrainOutcome};
+pub use runner::{
+    read_store, run_suite, Bounded, SuiteOutcome, SuiteSpec, REASONER_ERROR, RESULTS_FILE,
+};
+pub use train::{build_experience, build_pool, TrainOutcome, POOL_FILE};

@@ -81,6 +81,8 @@ pub enum Driver {
         /// Retrieve from the frozen experience base.
         retrieve: bool,
     },
+    /// One MiniSpec program, interpreted once (ChatFly).
+    MiniSpec,
     /// Plan once and fly once.
     Static {
         /// Retrieve kNN examples from the frozen base.
@@ -152,7 +154,7 @@ impl Method {
             Method::SrdroneFinalState => lp(EvaluatorKind::FinalState, true, true),
             Method::SrdroneNoHier => lp(EvaluatorKind::Continuous, false, true),
             Method::Reflect => lp(EvaluatorKind::FinalState, false, false),
-            Method::Chatfly => Driver::Static { retrieve: false },
+            Method::Chatfly => Driver::MiniSpec,
             Method::LlmPlannerHlp => Driver::Static { retrieve: true },
             Method::LlmPlanner => Driver::ReplanOnFailure,
         }

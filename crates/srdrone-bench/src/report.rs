@@ -8,7 +8,7 @@ use std::path::{Path, PathBuf};
 use serde::{Deserialize, Serialize};
 use srdrone_reason::{EvaluatorKind, Reasoner};
 
-use crate::episode::{fly_plan, BenchTask, EpisodeResult};
+use crate::episode::{refly, BenchTask, EpisodeResult};
 use crate::error::BenchError;
 use crate::method::Method;
 use crate::metrics::{summarise, MethodSummary};
@@ -516,11 +516,11 @@ pub fn write_report(
                 else {
                     continue;
                 };
-                if r.last_plan.is_empty() {
+                if r.last_plan.is_empty() && r.program.is_empty() {
                     blocks.push(Block::P(format!("{}: no plan flew.", m.title())));
                     continue;
                 }
-                let Ok(log) = fly_plan(t, seed, &r.last_plan) else {
+                let Ok(log) = refly(t, r) else {
                     continue;
                 };
                 let opts = srdrone_viz::RenderOptions {

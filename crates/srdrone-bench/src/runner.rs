@@ -19,6 +19,9 @@ use crate::episode::{episode_key, run_episode, BenchTask, EpisodeEnv, EpisodeRes
 use crate::error::BenchError;
 use crate::method::Method;
 
+/// The `stop` of an episode that the reasoner's failure ended.
+pub const REASONER_ERROR: &str = "reasoner_error";
+
 /// File name of the results store inside the output directory.
 pub const RESULTS_FILE: &str = "results.jsonl";
 
@@ -96,6 +99,9 @@ pub struct SuiteSpec {
     pub jobs: usize,
     /// Reasoner calls in flight at most.
     pub llm_concurrency: usize,
+    /// The training pool with gold flat plans (LLM-Planner's kNN examples;
+    /// `data/bench/train_pool.jsonl`).
+    pub pool: Vec<crate::flat::PoolEntry>,
 }
 
 impl Default for SuiteSpec {
@@ -110,6 +116,7 @@ impl Default for SuiteSpec {
                 .map(|n| n.get())
                 .unwrap_or(2),
             llm_concurrency: 4,
+            pool: Vec::new(),
         }
     }
 }
@@ -125,6 +132,9 @@ pub struct SuiteOutcome {
     pub resumed: usize,
     /// Episodes that hit a setup error (not stored; rerun continues).
     pub errors: Vec<String>,
+    /// Episodes (in the store) that ended because the reasoner failed
+    /// (provider down, …): kept, and run again by the next invocation.
+    pub reasoner_failed: usize,
     /// Wall time of this invocation, s.
     pub wall_s: f64,
 }
@@ -163,7 +173,8 @@ pub fn read_store(path: &Path) -> Result<Vec<EpisodeResult>, BenchError> {
 }
 
 /// Runs every (method, task, seed) episode not yet in `out/results.jsonl`,
-/// appending each result as it finishes. `progress` is called after each
+/// appending each result as it finishes. Episodes stored with
+/// `stop = reasoner_error` (the provider failed mid-run) are run again. `progress` is called after each
 /// episode with (done, total, result).
 pub fn run_suite(
     spec: &SuiteSpec,
@@ -177,6 +188,9 @@ pub fn run_suite(
     std::fs::create_dir_all(out).map_err(|e| BenchError::io(out, e))?;
     let store: PathBuf = out.join(RESULTS_FILE);
     let mut existing = read_store(&store)?;
+    // Episodes a failing provider ended are run again: drop them (they are
+    // replaced by the rerun's results).
+    existing.retain(|r| r.stop != REASONER_ERROR);
     // Rewrite the store without a torn tail before appending.
     if store.exists() {
         let mut text = String::new();
@@ -214,6 +228,7 @@ pub fn run_suite(
         experience_jsonl,
         max_refinements: spec.max_refinements,
         k: spec.k,
+        pool: &spec.pool,
     };
     let next = AtomicUsize::new(0);
     let finished = AtomicUsize::new(0);
@@ -259,10 +274,12 @@ pub fn run_suite(
     let fresh = fresh.into_inner().unwrap_or_else(|p| p.into_inner());
     let ran = fresh.len();
     existing.extend(fresh);
+    let reasoner_failed = existing.iter().filter(|r| r.stop == REASONER_ERROR).count();
     Ok(SuiteOutcome {
         results: existing,
         ran,
         resumed,
+        reasoner_failed,
         errors: errors.into_inner().unwrap_or_else(|p| p.into_inner()),
         wall_s: t0.elapsed().as_secs_f64(),
     })

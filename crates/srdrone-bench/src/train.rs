@@ -12,6 +12,10 @@ use srdrone_refine::{run_loop, ExperienceBase, LoopConfig, LoopContext};
 use crate::episode::{BenchTask, SimExecutor};
 use crate::error::BenchError;
 
+/// File name of the training pool (gold flat plans), beside the
+/// experience export.
+pub const POOL_FILE: &str = "train_pool.jsonl";
+
 /// What building the base did.
 #[derive(Debug, Clone, Serialize, Deserialize)]
 pub struct TrainOutcome {
@@ -29,7 +33,8 @@ pub struct TrainOutcome {
 
 /// Runs the full SRDrone loop (learning on) once per training task with
 /// `seed`, into one experience base; writes each task's gold plan to
-/// `plans_dir/<id>.xml` and the base to `export` (JSON lines). Test tasks
+/// `plans_dir/<id>.xml`, the base to `export` (JSON lines) and the pool of
+/// gold flat plans ([`build_pool`]) to [`POOL_FILE`] beside it. Test tasks
 /// must not be passed here: the caller keeps the split.
 pub fn build_experience(
     train: &[BenchTask],
@@ -78,6 +83,7 @@ pub fn build_experience(
     }
     let f = std::fs::File::create(export).map_err(|e| BenchError::io(export, e))?;
     let experiences = db.export_jsonl(BufWriter::new(f))?;
+    build_pool(train, seed, plans_dir, &export.with_file_name(POOL_FILE))?;
     Ok(TrainOutcome {
         tasks: train.len(),
         gold: gold_files.len(),
@@ -85,4 +91,47 @@ pub fn build_experience(
         experiences,
         export: export.to_path_buf(),
     })
+}
+
+/// Writes the training pool with gold **flat** plans (LLM-Planner's kNN
+/// examples) to `out` (JSON lines): for every training task with a gold
+/// plan in `plans_dir/<id>.xml`, the subgoals its flight with `seed`
+/// completed (successful action records in order, ports as resolved) and
+/// the object classes seen. Returns the entries written.
+pub fn build_pool(
+    train: &[BenchTask],
+    seed: u64,
+    plans_dir: &Path,
+    out: &Path,
+) -> Result<Vec<crate::flat::PoolEntry>, BenchError> {
+    let mut entries = Vec::new();
+    for t in train {
+        let file = plans_dir.join(format!("{}.xml", t.task.id.to_ascii_lowercase()));
+        let Ok(xml) = std::fs::read_to_string(&file) else {
+            continue;
+        };
+        let Ok(log) = crate::episode::fly_plan(t, seed, &xml) else {
+            continue;
+        };
+        if !srdrone_eval::oracle::check(&t.task, &log).success {
+            continue;
+        }
+        entries.push(crate::flat::PoolEntry {
+            id: t.task.id.clone(),
+            instruction: t.mission.instruction.clone(),
+            briefing: t.mission.briefing.clone(),
+            plan: crate::flat::completed_subgoals(&t.mission.manifest, &log),
+            seen: crate::flat::seen_objects(&log),
+        });
+    }
+    if let Some(p) = out.parent() {
+        std::fs::create_dir_all(p).map_err(|e| BenchError::io(p, e))?;
+    }
+    let mut text = String::new();
+    for e in &entries {
+        text.push_str(&serde_json::to_string(e).unwrap_or_default());
+        text.push('\n');
+    }
+    std::fs::write(out, text).map_err(|e| BenchError::io(out, e))?;
+    Ok(entries)
 }

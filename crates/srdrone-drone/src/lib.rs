@@ -51,6 +51,7 @@ pub mod exec;
 pub mod nodes;
 pub mod profile;
 pub mod recorder;
+pub mod skill;
 pub mod types;
 
 pub use drone::DroneCtx;
@@ -62,6 +63,7 @@ pub use profile::{
     BUILTIN_PROFILES,
 };
 pub use recorder::Recorder;
+pub use skill::{SkillSession, TreeOutcome};
 pub use types::{Distance, ObjData, ObjsData3D, Position3D};
 
 /// The reference node IDs this library implements (spelled exactly as in

@@ -1,0 +1,484 @@
+//! [`SkillSession`]: one continuous flight in which several trees run one
+//! after another on the same vehicle, envelope, recorder and clock.
+//!
+//! [`fly`](crate::fly) builds one tree and flies it from takeoff to the
+//! end. Some planners do not hand over one tree: a MiniSpec interpreter runs
+//! one skill (one node) at a time and decides what to run next from the
+//! result; a re-planner continues the flight with a new plan from where the
+//! drone is. A session keeps the world running between such trees:
+//!
+//! * [`SkillSession::sim`] sets up the simulator exactly as `fly` does
+//!   (world from the task and seed, envelope with the briefed and world
+//!   zones, the profile's limits);
+//! * [`SkillSession::run_tree`] validates a tree against the profile,
+//!   builds it with the drone nodes (sharing the vehicle, envelope and
+//!   recorder), copies the session's blackboard values into it, ticks it in
+//!   control cycles until it finishes (or the vehicle crashes, or the
+//!   session's time limit passes) and copies the blackboard back;
+//! * [`SkillSession::snapshot`] is the flight log so far,
+//!   [`SkillSession::finish`] lets a landing settle and returns the log.
+//!
+//! Every node activation is recorded exactly as in `fly` (one
+//! [`ActionRecord`](srdrone_msg::ActionRecord) per activation, telemetry
+//! every control cycle, vehicle and envelope events), so logs of a session
+//! are read by the same oracles and evaluators.
+//!
+//! ```
+//! use srdrone_drone::{ExecOptions, SkillSession};
+//! use srdrone_msg::{Category, SuccessCriterion, Task};
+//!
+//! let task = Task {
+//!     id: "demo".into(), title: "hop".into(), category: Category::PathPlanning,
+//!     instruction: "take off and land".into(), profile: "indoor-px4".into(),
+//!     reading: String::new(), start: Default::default(), room: Default::default(),
+//!     briefing: Default::default(), hidden: vec![],
+//!     success: vec![SuccessCriterion::ReachRegion { x_min: Some(0.5), x_max: None, y_min: None, y_max: None }],
+//! };
+//! let one = |body: &str| format!(r#"<root BTCPP_format="4"><BehaviorTree ID="MainTree">{body}</BehaviorTree></root>"#);
+//! let mut s = SkillSession::sim(&task, &ExecOptions::default(), "program").unwrap();
+//! assert!(s.run_tree(&one(r#"<TakeOff takeoff_target="0;0;1.0"/>"#)).unwrap().success());
+//! assert!(s.run_tree(&one(r#"<MoveForward MoveForward_distance="1"/>"#)).unwrap().success());
+//! assert!(s.run_tree(&one("<Land/>")).unwrap().success());
+//! let log = s.finish();
+//! assert_eq!(log.actions.len(), 3);
+//! assert!((log.actions[2].pose.position.x - 1.0).abs() < 0.2);
+//! ```
+
+use std::cell::RefCell;
+use std::collections::{BTreeMap, HashMap};
+use std::rc::Rc;
+use std::time::Duration;
+
+use srdrone_bt::{Factory, ManualClock, NodeStatus, Value, VecCollector};
+use srdrone_msg::{
+    FlightEnd, FlightHeader, FlightLog, FlightMode, LandedState, Pose, Task, TransitionRecord,
+    Vehicle, VehicleError,
+};
+use srdrone_sim::SimVehicle;
+
+use crate::drone::DroneCtx;
+use crate::envelope::Envelope;
+use crate::error::ExecError;
+use crate::exec::{register_nodes, validate_plan, ExecOptions, CONTROL_PERIOD_US};
+use crate::profile::Profile;
+use crate::recorder::{sample, Recorder, SCHEMA_VERSION};
+
+/// How one tree of a session ended.
+#[derive(Debug, Clone, PartialEq)]
+pub struct TreeOutcome {
+    /// `SUCCESS`, `FAILURE` or `HALTED` (time limit).
+    pub status: NodeStatus,
+    /// Why it ended (`tree finished`, `crash: …`, `time limit …`).
+    pub reason: String,
+    /// The vehicle crashed during the tree.
+    pub crashed: bool,
+    /// The session's time limit passed during the tree.
+    pub timed_out: bool,
+    /// Index of the first action record of this tree in the session log.
+    pub first_action: usize,
+    /// Action records this tree added.
+    pub actions: usize,
+}
+
+impl TreeOutcome {
+    /// True when the tree returned SUCCESS.
+    pub fn success(&self) -> bool {
+        self.status == NodeStatus::Success
+    }
+}
+
+/// One continuous flight running trees one after another (see the module
+/// documentation).
+pub struct SkillSession {
+    vehicle: Rc<RefCell<dyn Vehicle>>,
+    envelope: Rc<RefCell<Envelope>>,
+    recorder: Recorder,
+    factory: Factory,
+    ctx: Rc<DroneCtx>,
+    profile: Profile,
+    header: FlightHeader,
+    t0: u64,
+    limit_us: u64,
+    time_limit_s: f64,
+    settle_s: f64,
+    record_transitions: bool,
+    vars: BTreeMap<String, Value>,
+    trees: u32,
+    end: Option<(NodeStatus, String, bool)>,
+}
+
+impl SkillSession {
+    /// A session in the simulator for `task` with `opts` (world seed,
+    /// profile, envelope mode, time limit for the whole session). `plan`
+    /// is written to the log header's `plan_xml` (the program or first
+    /// plan the session flies, for the record).
+    pub fn sim(task: &Task, opts: &ExecOptions, plan: &str) -> Result<SkillSession, ExecError> {
+        if !(opts.time_limit_s.is_finite() && opts.time_limit_s > 0.0) {
+            return Err(ExecError::Options(format!(
+                "time limit must be positive, got {}",
+                opts.time_limit_s
+            )));
+        }
+        let profile = match &opts.profile {
+            Some(p) => p.clone(),
+            None => Profile::resolve(&task.profile, opts.profiles_dir.as_deref())?,
+        };
+        let mut world = srdrone_sim::instantiate(task, opts.seed)?;
+        world.room = task.room;
+        let params = opts
+            .sim_params
+            .clone()
+            .unwrap_or_else(|| profile.sim_params());
+        let radius = params.radius_m;
+        let sim = SimVehicle::new(world.clone(), task.start, params, opts.seed)?;
+        let mut envelope = Envelope::new(opts.envelope, task.room, radius, &profile.limits);
+        let mut briefed = srdrone_msg::Scene {
+            room: task.room,
+            objects: task.briefing.objects.clone(),
+        };
+        envelope.add_zones_from(&briefed);
+        envelope.add_zones_from(&world);
+        briefed.objects.clear();
+        let envelope_mode = envelope.mode;
+        let vehicle: Rc<RefCell<dyn Vehicle>> = Rc::new(RefCell::new(sim));
+        let header = FlightHeader {
+            schema_version: SCHEMA_VERSION,
+            task_id: Some(task.id.clone()),
+            instruction: Some(task.instruction.clone()),
+            seed: opts.seed,
+            plan_xml: plan.to_string(),
+            profile: profile.name.clone(),
+            vehicle: vehicle.borrow().describe(),
+            envelope: envelope_mode.as_str().to_string(),
+            start: task.start,
+            briefing: task.briefing.clone(),
+            world,
+            telemetry_period_us: CONTROL_PERIOD_US,
+        };
+        let recorder = Recorder::new();
+        let envelope = Rc::new(RefCell::new(envelope));
+        let mut factory = Factory::new();
+        let ctx = register_nodes(
+            &mut factory,
+            vehicle.clone(),
+            &profile,
+            envelope.clone(),
+            recorder.clone(),
+        );
+        let t0 = vehicle.borrow().time_us();
+        recorder.telemetry(sample(&*vehicle.borrow()));
+        Ok(SkillSession {
+            limit_us: t0 + (opts.time_limit_s * 1e6) as u64,
+            vehicle,
+            envelope,
+            recorder,
+            factory,
+            ctx,
+            profile,
+            header,
+            t0,
+            time_limit_s: opts.time_limit_s,
+            settle_s: opts.settle_s,
+            record_transitions: opts.record_transitions,
+            vars: BTreeMap::new(),
+            trees: 0,
+            end: None,
+        })
+    }
+
+    /// The hardware profile.
+    pub fn profile(&self) -> &Profile {
+        &self.profile
+    }
+
+    /// The drone's estimated pose.
+    pub fn pose(&self) -> Pose {
+        self.ctx.pose()
+    }
+
+    /// True while the drone is armed and off the ground.
+    pub fn airborne(&self) -> bool {
+        let st = self.vehicle.borrow().status();
+        st.armed && st.landed != LandedState::OnGround
+    }
+
+    /// Session time, s (from the session start).
+    pub fn elapsed_s(&self) -> f64 {
+        (self.vehicle.borrow().time_us() - self.t0) as f64 / 1e6
+    }
+
+    /// Why the session can run no more trees (crash or time limit), if so.
+    pub fn stopped(&self) -> Option<&str> {
+        self.end.as_ref().map(|(_, r, _)| r.as_str())
+    }
+
+    /// The session's blackboard values (outputs of earlier trees), by key.
+    pub fn vars(&self) -> &BTreeMap<String, Value> {
+        &self.vars
+    }
+
+    /// Sets a blackboard value visible to later trees.
+    pub fn set_var(&mut self, key: &str, value: Value) {
+        self.vars.insert(key.to_string(), value);
+    }
+
+    /// Action records so far.
+    pub fn action_count(&self) -> usize {
+        self.recorder.action_count()
+    }
+
+    /// A copy of the action records so far.
+    pub fn actions(&self) -> Vec<srdrone_msg::ActionRecord> {
+        self.recorder.actions()
+    }
+
+    /// Runs one tree (BT XML) on the session's vehicle until it finishes,
+    /// the vehicle crashes or the session's time limit passes. An invalid
+    /// tree is an error and nothing flies. After a crash or the time limit
+    /// the session refuses further trees ([`ExecError::Options`]).
+    pub fn run_tree(&mut self, plan_xml: &str) -> Result<TreeOutcome, ExecError> {
+        if let Some((_, why, _)) = &self.end {
+            return Err(ExecError::Options(format!(
+                "the flight has ended ({why}); no further plan can run"
+            )));
+        }
+        let (doc, _warnings) = validate_plan(plan_xml, &self.profile)?;
+        let clock = ManualClock::new();
+        let mut tree = self
+            .factory
+            .build(&doc, None)?
+            .with_manual_clock(clock.clone());
+        {
+            let mut bb = tree.blackboard();
+            for (k, v) in &self.vars {
+                let _ = bb.set_value(k, v.clone());
+            }
+        }
+        self.trees += 1;
+        let prefix = format!("#{}", self.trees);
+        let def_paths: HashMap<u32, String> = tree
+            .nodes()
+            .iter()
+            .map(|n| (n.uid.0, n.def_path.to_string()))
+            .collect();
+        let collector = VecCollector::without_idle();
+        if self.record_transitions {
+            tree.add_observer(Box::new(collector.clone()));
+        }
+        let first_action = self.recorder.action_count();
+        let t_tree = self.vehicle.borrow().time_us();
+        let drain = |recorder: &Recorder| {
+            let recs = collector.take();
+            if !recs.is_empty() {
+                recorder.transitions(recs.into_iter().map(|r| TransitionRecord {
+                    t_us: r.time_us + t_tree,
+                    uid: r.uid,
+                    path: format!(
+                        "{prefix}{}",
+                        def_paths.get(&r.uid).cloned().unwrap_or(r.path)
+                    ),
+                    node_id: r.id,
+                    from: r.from.as_str().to_string(),
+                    to: r.to.as_str().to_string(),
+                }));
+            }
+        };
+        let vehicle = self.vehicle.clone();
+        let envelope = self.envelope.clone();
+        let spin = |recorder: &Recorder| -> Result<(), VehicleError> {
+            let r = vehicle.borrow_mut().spin(CONTROL_PERIOD_US);
+            let v = vehicle.borrow();
+            recorder.telemetry(sample(&*v));
+            drop(v);
+            let ev = vehicle.borrow_mut().drain_events();
+            recorder.events(envelope.borrow_mut().drain_events());
+            recorder.events(ev);
+            r
+        };
+        let rec = self.recorder.clone();
+        let (status, reason, crashed, timed_out) = loop {
+            let now = vehicle.borrow().time_us();
+            clock.set(Duration::from_micros(now - t_tree));
+            let r = tree.tick_once();
+            drain(&rec);
+            rec.events(envelope.borrow_mut().drain_events());
+            match r {
+                Ok(NodeStatus::Running) => {}
+                Ok(s) => break (s, "tree finished".to_string(), false, false),
+                Err(e) => {
+                    tree.halt();
+                    drain(&rec);
+                    break (
+                        NodeStatus::Failure,
+                        format!("tick error: {e}"),
+                        false,
+                        false,
+                    );
+                }
+            }
+            if now >= self.limit_us {
+                tree.halt();
+                drain(&rec);
+                break (
+                    NodeStatus::Idle,
+                    format!("time limit of {} s reached", self.time_limit_s),
+                    false,
+                    true,
+                );
+            }
+            match spin(&rec) {
+                Ok(()) => {}
+                Err(VehicleError::Crashed(why)) => {
+                    let now = vehicle.borrow().time_us();
+                    clock.set(Duration::from_micros(now - t_tree));
+                    let _ = tree.tick_once();
+                    tree.halt();
+                    drain(&rec);
+                    break (NodeStatus::Failure, format!("crash: {why}"), true, false);
+                }
+                Err(e) => {
+                    tree.halt();
+                    drain(&rec);
+                    break (
+                        NodeStatus::Failure,
+                        format!("vehicle error: {e}"),
+                        true,
+                        false,
+                    );
+                }
+            }
+            if self.ctx.crashed() {
+                let _ = tree.tick_once();
+                tree.halt();
+                drain(&rec);
+                break (NodeStatus::Failure, "crash".to_string(), true, false);
+            }
+        };
+        for (k, v) in tree.blackboard().entries() {
+            self.vars.insert(k, v);
+        }
+        if crashed || timed_out {
+            self.end = Some((status, reason.clone(), crashed));
+        }
+        Ok(TreeOutcome {
+            status: if timed_out { NodeStatus::Idle } else { status },
+            reason,
+            crashed,
+            timed_out,
+            first_action,
+            actions: self.recorder.action_count() - first_action,
+        })
+    }
+
+    /// The flight log so far (the session goes on); its end record says
+    /// how the last tree ended.
+    pub fn snapshot(&self, last: Option<&TreeOutcome>) -> FlightLog {
+        let all = self.recorder.take();
+        let copy = all.clone();
+        restore(&self.recorder, all);
+        let mut log = FlightLog::new(self.header.clone());
+        log.telemetry = copy.telemetry;
+        log.actions = copy.actions;
+        let mut events = copy.events;
+        events.sort_by_key(|e| e.t_us);
+        log.events = events;
+        log.transitions = copy.transitions;
+        let (status, reason, crashed) = match (&self.end, last) {
+            (Some(e), _) => e.clone(),
+            (None, Some(o)) => (o.status, o.reason.clone(), o.crashed),
+            (None, None) => (NodeStatus::Success, "no plan ran".into(), false),
+        };
+        log.end = Some(end_record(
+            self.vehicle.borrow().time_us(),
+            status,
+            reason,
+            crashed,
+        ));
+        log
+    }
+
+    /// Ends the flight: lets a landing finish (up to the settle time), adds
+    /// a short telemetry tail and returns the log. `last` is how the last
+    /// tree (or program) ended, for the end record; `None` when the caller
+    /// ended the program itself (`reason`).
+    pub fn finish_with(self, status: NodeStatus, reason: &str) -> FlightLog {
+        let SkillSession {
+            vehicle,
+            envelope,
+            recorder,
+            header,
+            settle_s,
+            end,
+            ..
+        } = self;
+        let (status, reason, mut crashed) = end.unwrap_or((status, reason.to_string(), false));
+        if !crashed {
+            let settle_until = vehicle.borrow().time_us() + (settle_s * 1e6) as u64;
+            let mut tail = 25u32;
+            loop {
+                let st = vehicle.borrow().status();
+                let landing = st.mode == FlightMode::Land && st.landed != LandedState::OnGround;
+                if !landing {
+                    if tail == 0 {
+                        break;
+                    }
+                    tail -= 1;
+                }
+                if vehicle.borrow().time_us() >= settle_until {
+                    break;
+                }
+                let r = vehicle.borrow_mut().spin(CONTROL_PERIOD_US);
+                recorder.telemetry(sample(&*vehicle.borrow()));
+                let ev = vehicle.borrow_mut().drain_events();
+                recorder.events(envelope.borrow_mut().drain_events());
+                recorder.events(ev);
+                if let Err(VehicleError::Crashed(_)) = r {
+                    crashed = true;
+                    break;
+                }
+            }
+        }
+        let t_end = vehicle.borrow().time_us();
+        let rec = recorder.take();
+        let mut log = FlightLog::new(header);
+        log.telemetry = rec.telemetry;
+        log.actions = rec.actions;
+        let mut events = rec.events;
+        events.sort_by_key(|e| e.t_us);
+        log.events = events;
+        log.transitions = rec.transitions;
+        log.end = Some(end_record(t_end, status, reason, crashed));
+        log
+    }
+
+    /// [`finish_with`](Self::finish_with) for a program that ran to its
+    /// end (`SUCCESS`, "program finished").
+    pub fn finish(self) -> FlightLog {
+        self.finish_with(NodeStatus::Success, "program finished")
+    }
+}
+
+/// Puts taken records back (the recorder has no borrowing accessor).
+fn restore(rec: &Recorder, all: crate::recorder::Records) {
+    for a in all.actions {
+        rec.action(a);
+    }
+    rec.events(all.events);
+    for t in all.telemetry {
+        rec.telemetry(t);
+    }
+    rec.transitions(all.transitions);
+}
+
+fn end_record(t_us: u64, status: NodeStatus, reason: String, crashed: bool) -> FlightEnd {
+    FlightEnd {
+        t_us,
+        tree_status: match status {
+            NodeStatus::Success => "SUCCESS".into(),
+            NodeStatus::Failure => "FAILURE".into(),
+            _ => "HALTED".into(),
+        },
+        reason,
+        crashed,
+    }
+}
