@@ -40,6 +40,7 @@ pub mod knowledge;
 pub mod planner;
 pub mod reasoner;
 pub mod reflect;
+mod route;
 pub mod xml;
 
 pub use error::OfflineError;

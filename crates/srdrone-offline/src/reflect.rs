@@ -37,6 +37,7 @@ use crate::intent::{parse_instruction, PointRef, Step};
 use crate::judge::{judge, Evidence, EvidenceKind, Judgment};
 use crate::knowledge::{f, normalise, tuples, SceneKnowledge};
 use crate::planner::{coord, position_key, usable};
+use crate::route;
 use crate::xml::{fragment, node, parent};
 
 /// One flaw found by analysis.
@@ -166,7 +167,8 @@ pub fn analyze(
     }
     let doc = doc_of(tree_xml)?;
     let k = SceneKnowledge::from_briefing_text(briefing);
-    let ev = Evidence::from_text(evidence_text);
+    let mut ev = Evidence::from_text(evidence_text);
+    route::assign_paths(&doc, &mut ev);
     // The cause: the verdict's own code, else re-judge, else the words.
     let cause = verdict
         .cause
@@ -192,6 +194,25 @@ pub fn analyze(
         .filter(|p| node_at(p).is_some());
     let alt = intent.as_ref().and_then(|i| i.altitude).unwrap_or(1.5);
     let layer = verdict.layer.unwrap_or("action");
+    // Plan-level checks first: logic flaws the evidence confirms, then the
+    // route of a path mission against its waypoints.
+    let planned = route::planned_tree(instruction, briefing);
+    let logic = route::logic_flaws(&doc, &ev, planned.as_ref());
+    if !logic.is_empty() {
+        return Ok(logic);
+    }
+    if let (Some(i), Some(pl)) = (&intent, &planned) {
+        let safety = matches!(
+            cause.as_str(),
+            "collision" | "frame_collision" | "geofence" | "nfz_entry" | "wrong_altitude"
+        );
+        if route::is_path_mission(i) && !safety {
+            let r = route::route_flaws(&doc, &ev, &k, pl);
+            if !r.is_empty() {
+                return Ok(r);
+            }
+        }
+    }
     let mut out = Vec::new();
     let mut push = |cause: &str,
                     layer: &'static str,
@@ -213,10 +234,12 @@ pub fn analyze(
                 .and_then(node_at)
                 .and_then(|n| n.attr("coordinates"))
                 .and_then(parse_xyz);
-            let step_idx = ev.steps.iter().position(|s| s.path == path);
-            let prev = step_idx
-                .and_then(|i| ev.steps[..i].iter().rev().find_map(|s| s.pos))
-                .unwrap_or(Vec3::new(k.start.position.x, k.start.position.y, alt));
+            let prev = leg_start(&doc, &k, path.as_deref()).unwrap_or_else(|| {
+                let step_idx = ev.steps.iter().position(|s| s.path == path);
+                step_idx
+                    .and_then(|i| ev.steps[..i].iter().rev().find_map(|s| s.pos))
+                    .unwrap_or(Vec3::new(k.start.position.x, k.start.position.y, alt))
+            });
             let zones: Vec<Vec<P2>> = k.no_fly_zones().iter().map(|(_, p)| p.to_vec()).collect();
             let mut corners = Vec::new();
             if let Some(t) = target {
@@ -364,10 +387,12 @@ pub fn analyze(
                     .and_then(node_at)
                     .and_then(|n| n.attr("coordinates"))
                     .and_then(parse_xyz);
-                let step_idx = ev.steps.iter().position(|s| s.path == path);
-                let prev = step_idx
-                    .and_then(|i| ev.steps[..i].iter().rev().find_map(|s| s.pos))
-                    .unwrap_or(k.start.position);
+                let prev = leg_start(&doc, &k, path.as_deref()).unwrap_or_else(|| {
+                    let step_idx = ev.steps.iter().position(|s| s.path == path);
+                    step_idx
+                        .and_then(|i| ev.steps[..i].iter().rev().find_map(|s| s.pos))
+                        .unwrap_or(k.start.position)
+                });
                 let polys: Vec<Vec<P2>> = k
                     .objects
                     .iter()
@@ -383,6 +408,26 @@ pub fn analyze(
                         _ => None,
                     })
                     .collect();
+                let mut polys = polys;
+                // Obstacles nobody briefed: the contact points of the flight
+                // stand for them (a disc just beyond each contact).
+                if let Some(t) = target {
+                    for c in contact_points(&ev) {
+                        let known = polys.iter().any(|p| {
+                            crate::geometry::inside_convex(
+                                &crate::geometry::grow(p, 0.35),
+                                [c.x, c.y],
+                            ) || p.iter().any(|q| (q[0] - c.x).hypot(q[1] - c.y) < 0.45)
+                        });
+                        if known {
+                            continue;
+                        }
+                        let d = Vec3::new(t.x - prev.x, t.y - prev.y, 0.0);
+                        let u = d.scale(1.0 / d.norm_xy().max(1e-6));
+                        let centre = Vec3::new(c.x + 0.4 * u.x, c.y + 0.4 * u.y, 0.0);
+                        polys.push(circle_footprint(centre.x, centre.y, 0.6));
+                    }
+                }
                 if let Some(t) = target {
                     if let Some(p) =
                         shortest_safe_path([prev.x, prev.y], [t.x, t.y], &polys, 0.7, None)
@@ -412,11 +457,18 @@ pub fn analyze(
             );
         }
         "no_crossing" => {
-            let mv = paths
-                .iter()
-                .rev()
-                .find(|(_, n)| n.id == "MoveForward")
-                .map(|(p, _)| p.clone());
+            let mv = failing
+                .clone()
+                .filter(|p| {
+                    node_at(p).is_some_and(|n| n.id.starts_with("Move") && n.id != "MoveForward")
+                })
+                .or_else(|| {
+                    paths
+                        .iter()
+                        .rev()
+                        .find(|(_, n)| n.id == "MoveForward")
+                        .map(|(p, _)| p.clone())
+                });
             push(
                 "no_crossing",
                 "action",
@@ -482,6 +534,43 @@ pub fn analyze(
         }
     }
     Ok(out)
+}
+
+/// Where the flight of node `path` starts, by following the tree's
+/// straight-line part from the start (the evidence lines may end with other
+/// positions, e.g. an envelope warning's).
+fn leg_start(doc: &Document, k: &SceneKnowledge, path: Option<&str>) -> Option<Vec3> {
+    let path = path?;
+    route::legs(doc, k.start.position, k.start.yaw_deg)
+        .into_iter()
+        .find(|l| l.path == path)
+        .map(|l| l.from)
+}
+
+/// Contact points of the collisions the evidence reports
+/// (`COLLIDED with box-1 at NWU(1.40, 0.00, 1.50) …`).
+fn contact_points(ev: &Evidence) -> Vec<Vec3> {
+    let mut out = Vec::new();
+    for s in &ev.steps {
+        for e in s.events.iter().filter(|e| e.kind == "collision") {
+            let l = e.text.to_lowercase();
+            let Some(i) = l.find("collided with") else {
+                continue;
+            };
+            let rest = &l[i..];
+            let Some(j) = rest.find("nwu(") else { continue };
+            let inner = &rest[j + 4..];
+            let Some(k) = inner.find(')') else { continue };
+            let n: Vec<f64> = inner[..k]
+                .split(',')
+                .filter_map(|x| x.trim().parse().ok())
+                .collect();
+            if n.len() == 3 {
+                out.push(Vec3::new(n[0], n[1], n[2]));
+            }
+        }
+    }
+    out
 }
 
 fn is_detector(n: &XmlNode) -> bool {
@@ -623,6 +712,30 @@ pub fn modify(
     let node_at = |p: &str| paths.iter().find(|(q, _)| q == p).map(|(_, n)| *n);
     let mut fixes = Vec::new();
     for fnd in findings {
+        // Findings of the plan-level checks carry their edits.
+        let carried = route::tail_edits(&fnd.description);
+        if !carried.is_empty() {
+            let text = fnd
+                .description
+                .rfind(" [cause=")
+                .map(|i| &fnd.description[..i])
+                .unwrap_or(&fnd.description);
+            let (why, what) = match text.rsplit_once(": ") {
+                Some((a, b)) => (a.to_string(), b.to_string()),
+                None => (text.to_string(), text.to_string()),
+            };
+            let mut op = what;
+            if let Some(c) = op.get(..1) {
+                op = format!("{}{}", c.to_uppercase(), &op[1..]);
+            }
+            fixes.push(Fix {
+                layer: fnd.layer,
+                operation: op,
+                rationale: why,
+                edits: carried,
+            });
+            continue;
+        }
         let cause = cause_of(&fnd.description).unwrap_or_else(|| fnd.cause.clone());
         let target = fnd.node_path.clone();
         let mut edits = Vec::new();
@@ -968,6 +1081,25 @@ pub fn modify(
                         "Continue {} m instead of {} m through the frame",
                         f(d + 0.7),
                         f(d)
+                    );
+                } else if n.id.starts_with("Move") && ok("MoveForward") {
+                    // A move sideways or back after reaching the frame: the
+                    // crossing goes forward, through the opening.
+                    let d: f64 = n
+                        .attr(&format!("{}_distance", n.id))
+                        .and_then(|v| v.parse().ok())
+                        .unwrap_or(1.0);
+                    edits.push(EditOp::ReplaceNode {
+                        path: p.clone(),
+                        xml: fragment(&node(
+                            "MoveForward",
+                            &[("MoveForward_distance", f(d.max(1.0)))],
+                        )),
+                    });
+                    operation = format!(
+                        "Replace {} at {p} with MoveForward {} m through the opening",
+                        n.id,
+                        f(d.max(1.0))
                     );
                 } else {
                     let Some((par, idx)) = parent_and_index(&p) else {

@@ -10,6 +10,7 @@
 //! *evaluator* judges the flight a success. The oracle, when given, is only
 //! recorded beside each iteration so that SR can be computed honestly.
 
+use std::sync::atomic::{AtomicU64, Ordering};
 use std::time::Instant;
 
 use serde::{Deserialize, Serialize};
@@ -65,6 +66,12 @@ pub struct LoopConfig {
     pub learn: bool,
     /// Retrieve experiences from the base.
     pub retrieve: bool,
+    /// Start from this plan (BehaviorTree.CPP v4 XML) instead of asking
+    /// the reasoner to plan: "refine my existing plan". It is validated
+    /// against the mission's manifest like a planned tree; an invalid one
+    /// ends the run with [`StopReason::NoValidPlan`] and the issues.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub initial_plan: Option<String>,
 }
 
 impl Default for LoopConfig {
@@ -77,6 +84,7 @@ impl Default for LoopConfig {
             max_repairs: srdrone_reason::MAX_REPAIRS,
             learn: true,
             retrieve: true,
+            initial_plan: None,
         }
     }
 }
@@ -185,6 +193,10 @@ pub struct RunReport {
     pub overhead_ms: f64,
     /// Invalid plans produced (rejected attempts) over the run.
     pub invalid_plans: u32,
+    /// The first plan was given by the caller ([`LoopConfig::initial_plan`]),
+    /// not planned by the reasoner.
+    #[serde(default)]
+    pub from_given_plan: bool,
 }
 
 impl RunReport {
@@ -250,6 +262,12 @@ pub fn run_loop(
         scene_kind: mission.scene_kind.clone(),
         profile: mission.profile.clone(),
     };
+    // Time inside the reasoner only (not the evidence building or the
+    // validators around its calls): the loop's own overhead is the rest.
+    let timed = Timed {
+        inner: ctx.reasoner,
+        nanos: AtomicU64::new(0),
+    };
     let label = ctx.reasoner.info().label;
     let mut report = RunReport {
         run_id: run_id.to_string(),
@@ -264,6 +282,7 @@ pub fn run_loop(
         calls: Vec::new(),
         overhead_ms: 0.0,
         invalid_plans: 0,
+        from_given_plan: cfg.initial_plan.is_some(),
     };
     if let Some(db) = ctx.experience.as_deref_mut() {
         db.begin_run(&RunRow {
@@ -305,57 +324,86 @@ pub fn run_loop(
         }
     }
 
-    // Plan.
-    let plan_req = PlanRequest {
-        instruction: mission.instruction.clone(),
-        briefing: mission.briefing.clone(),
-        manifest: mission.manifest.clone(),
-        experiences: report.retrieved.clone(),
-        profile: mission.profile.clone(),
-        notes: String::new(),
-        previous: vec![],
-    };
+    // Plan (or take the caller's plan).
     let manifest = &mission.manifest;
-    let validator = |xml: &str| check_plan(xml, manifest).map(|_| ());
-    let t = Instant::now();
-    let planned = plan_with_repair(ctx.reasoner, &plan_req, &validator, cfg.max_repairs);
-    reasoner_ms += t.elapsed().as_secs_f64() * 1e3;
-    let (mut doc, mut rejected) = match planned {
-        Ok(p) => {
-            report.calls.extend(p.records);
-            report.invalid_plans += p.rejected.len() as u32;
-            match check_plan(&p.value.xml, manifest) {
-                Ok(doc) => (doc, p.rejected),
-                Err(issues) => {
-                    return finish(
-                        report,
-                        ctx,
-                        StopReason::NoValidPlan,
-                        format!("{issues:?}"),
-                        t_all,
-                        reasoner_ms,
-                        flight_ms,
-                    );
-                }
+    let (mut doc, mut rejected) = if let Some(given) = &cfg.initial_plan {
+        match check_plan(given, manifest) {
+            Ok(doc) => (doc, Vec::new()),
+            Err(issues) => {
+                report.invalid_plans += 1;
+                let detail = format!(
+                    "the given initial plan is invalid: {}",
+                    issues
+                        .iter()
+                        .map(|i| match &i.path {
+                            Some(p) => format!("{} at {p}: {}", i.code, i.message),
+                            None => format!("{}: {}", i.code, i.message),
+                        })
+                        .collect::<Vec<_>>()
+                        .join("; ")
+                );
+                return finish(
+                    report,
+                    ctx,
+                    StopReason::NoValidPlan,
+                    detail,
+                    t_all,
+                    reasoner_ms,
+                    flight_ms,
+                );
             }
         }
-        Err(e) => {
-            let stop = if matches!(e.error, srdrone_reason::ReasonerError::InvalidPlan { .. }) {
-                report.invalid_plans += e.records.len() as u32;
-                StopReason::NoValidPlan
-            } else {
-                StopReason::ReasonerError
-            };
-            report.calls.extend(e.records);
-            return finish(
-                report,
-                ctx,
-                stop,
-                e.error.to_string(),
-                t_all,
-                reasoner_ms,
-                flight_ms,
-            );
+    } else {
+        // Plan.
+        let plan_req = PlanRequest {
+            instruction: mission.instruction.clone(),
+            briefing: mission.briefing.clone(),
+            manifest: mission.manifest.clone(),
+            experiences: report.retrieved.clone(),
+            profile: mission.profile.clone(),
+            notes: String::new(),
+            previous: vec![],
+        };
+        let validator = |xml: &str| check_plan(xml, manifest).map(|_| ());
+        let planned = plan_with_repair(&timed, &plan_req, &validator, cfg.max_repairs);
+        reasoner_ms += timed.take_ms();
+        match planned {
+            Ok(p) => {
+                report.calls.extend(p.records);
+                report.invalid_plans += p.rejected.len() as u32;
+                match check_plan(&p.value.xml, manifest) {
+                    Ok(doc) => (doc, p.rejected),
+                    Err(issues) => {
+                        return finish(
+                            report,
+                            ctx,
+                            StopReason::NoValidPlan,
+                            format!("{issues:?}"),
+                            t_all,
+                            reasoner_ms,
+                            flight_ms,
+                        );
+                    }
+                }
+            }
+            Err(e) => {
+                let stop = if matches!(e.error, srdrone_reason::ReasonerError::InvalidPlan { .. }) {
+                    report.invalid_plans += e.records.len() as u32;
+                    StopReason::NoValidPlan
+                } else {
+                    StopReason::ReasonerError
+                };
+                report.calls.extend(e.records);
+                return finish(
+                    report,
+                    ctx,
+                    stop,
+                    e.error.to_string(),
+                    t_all,
+                    reasoner_ms,
+                    flight_ms,
+                );
+            }
         }
     };
     let mut prev_doc: Option<Document> = None;
@@ -382,9 +430,8 @@ pub fn run_loop(
                 )
             }
         };
-        let t = Instant::now();
-        let judged = evaluator.evaluate(&log, ctx.reasoner);
-        reasoner_ms += t.elapsed().as_secs_f64() * 1e3;
+        let judged = evaluator.evaluate(&log, &timed);
+        reasoner_ms += timed.take_ms();
         let Evaluation {
             request,
             verdict,
@@ -479,8 +526,7 @@ pub fn run_loop(
         // Hierarchical analysis.
         let node_paths = edit::node_paths(&doc);
         let diagnosis = if cfg.hierarchical {
-            let t = Instant::now();
-            let analyzed = ctx.reasoner.analyze(&AnalyzeRequest {
+            let analyzed = timed.analyze(&AnalyzeRequest {
                 instruction: mission.instruction.clone(),
                 briefing: mission.briefing.clone(),
                 tree_xml: plan_xml.clone(),
@@ -488,7 +534,7 @@ pub fn run_loop(
                 evidence: request.evidence.clone(),
                 node_paths: node_paths.clone(),
             });
-            reasoner_ms += t.elapsed().as_secs_f64() * 1e3;
+            reasoner_ms += timed.take_ms();
             match analyzed {
                 Ok(a) => {
                     report.calls.push(a.record);
@@ -532,9 +578,8 @@ pub fn run_loop(
         let allowed = strategy.allowed_operations.clone();
         let mvalidator =
             |m: &Modification| apply_modification(&cur, m, manifest, &allowed).map(|_| ());
-        let t = Instant::now();
-        let modified = modify_with_repair(ctx.reasoner, &mreq, &mvalidator, cfg.max_repairs);
-        reasoner_ms += t.elapsed().as_secs_f64() * 1e3;
+        let modified = modify_with_repair(&timed, &mreq, &mvalidator, cfg.max_repairs);
+        reasoner_ms += timed.take_ms();
         let m = match modified {
             Ok(m) => {
                 report.calls.extend(m.records);
@@ -612,6 +657,64 @@ pub fn run_loop(
         reasoner_ms,
         flight_ms,
     )
+}
+
+/// A reasoner that adds the time spent in its calls to a counter.
+struct Timed<'a> {
+    inner: &'a dyn Reasoner,
+    nanos: AtomicU64,
+}
+
+impl Timed<'_> {
+    fn time<T>(&self, f: impl FnOnce() -> T) -> T {
+        let t = Instant::now();
+        let v = f();
+        self.nanos
+            .fetch_add(t.elapsed().as_nanos() as u64, Ordering::Relaxed);
+        v
+    }
+    /// Milliseconds spent in the reasoner since the last call.
+    fn take_ms(&self) -> f64 {
+        self.nanos.swap(0, Ordering::Relaxed) as f64 / 1e6
+    }
+}
+
+impl Reasoner for Timed<'_> {
+    fn info(&self) -> srdrone_reason::ReasonerInfo {
+        self.inner.info()
+    }
+    fn plan(
+        &self,
+        req: &PlanRequest,
+    ) -> Result<srdrone_reason::Answered<srdrone_reason::PlanReply>, srdrone_reason::ReasonerError>
+    {
+        self.time(|| self.inner.plan(req))
+    }
+    fn judge(
+        &self,
+        req: &srdrone_reason::JudgeRequest,
+    ) -> Result<srdrone_reason::Answered<Verdict>, srdrone_reason::ReasonerError> {
+        self.time(|| self.inner.judge(req))
+    }
+    fn analyze(
+        &self,
+        req: &AnalyzeRequest,
+    ) -> Result<srdrone_reason::Answered<Flaws>, srdrone_reason::ReasonerError> {
+        self.time(|| self.inner.analyze(req))
+    }
+    fn modify(
+        &self,
+        req: &ModifyRequest,
+    ) -> Result<srdrone_reason::Answered<Modification>, srdrone_reason::ReasonerError> {
+        self.time(|| self.inner.modify(req))
+    }
+    fn complete(
+        &self,
+        req: &srdrone_reason::CompleteRequest,
+    ) -> Result<srdrone_reason::Answered<srdrone_reason::Completion>, srdrone_reason::ReasonerError>
+    {
+        self.time(|| self.inner.complete(req))
+    }
 }
 
 fn push_iteration(report: &mut RunReport, ctx: &mut LoopContext<'_>, it: IterationReport) {

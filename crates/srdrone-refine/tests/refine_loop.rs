@@ -324,3 +324,138 @@ fn invalid_plans_are_repaired_then_given_up() {
         other => panic!("expected a plan request, got {other:?}"),
     }
 }
+
+#[test]
+fn a_given_plan_is_flown_first_and_refined() {
+    // No Plan step: the reasoner is never asked to plan.
+    let reasoner = ScriptedReasoner::new([
+        Scripted::Judge(verdict(false)),
+        Scripted::Analyze(Flaws {
+            items: vec![Flaw {
+                layer: Layer::Action,
+                node_path: Some("MainTree/Sequence[0]/FlyTo[0]".into()),
+                description: "wrong target".into(),
+            }],
+        }),
+        Scripted::Modify(set_x("2")),
+        Scripted::Judge(verdict(true)),
+    ]);
+    let mut exec = FakeExec { flown: vec![] };
+    let cfg = LoopConfig {
+        initial_plan: Some(PLAN.replace("x=\"1\"", "x=\"-3\"")),
+        ..LoopConfig::default()
+    };
+    let report = run_loop(
+        "run-e",
+        1,
+        &mission(),
+        &cfg,
+        LoopContext {
+            reasoner: &reasoner,
+            executor: &mut exec,
+            oracle: Some(&oracle),
+            experience: None,
+            embedder: None,
+            on_iteration: None,
+        },
+    )
+    .unwrap();
+    assert!(report.from_given_plan);
+    assert_eq!(report.stop, StopReason::JudgedSuccess);
+    assert!(exec.flown[0].contains("x=\"-3\""), "{}", exec.flown[0]);
+    assert!(exec.flown[1].contains("x=\"2\""), "{}", exec.flown[1]);
+    assert!(reasoner
+        .received()
+        .iter()
+        .all(|r| !matches!(r, srdrone_reason::Received::Plan(_))));
+    assert_eq!(report.first_oracle_success(), Some(1));
+}
+
+#[test]
+fn an_invalid_given_plan_ends_the_run_with_the_issues() {
+    let reasoner = ScriptedReasoner::new([]);
+    let mut exec = FakeExec { flown: vec![] };
+    let cfg = LoopConfig {
+        // Out of the port's range (-5, 6).
+        initial_plan: Some(PLAN.replace("x=\"1\"", "x=\"60\"")),
+        ..LoopConfig::default()
+    };
+    let report = run_loop(
+        "run-f",
+        1,
+        &mission(),
+        &cfg,
+        LoopContext {
+            reasoner: &reasoner,
+            executor: &mut exec,
+            oracle: None,
+            experience: None,
+            embedder: None,
+            on_iteration: None,
+        },
+    )
+    .unwrap();
+    assert_eq!(report.stop, StopReason::NoValidPlan);
+    assert!(
+        report.stop_detail.contains("given initial plan is invalid"),
+        "{}",
+        report.stop_detail
+    );
+    assert!(exec.flown.is_empty());
+    assert!(report.iterations.is_empty());
+}
+
+#[test]
+fn a_reasoner_that_always_fails_ends_every_stage_with_a_report() {
+    // Fails at planning, judging and modifying: each ends with a report.
+    for (script, stop) in [
+        (
+            vec![Scripted::Fail(Role::Plan, "quota exceeded".into())],
+            StopReason::ReasonerError,
+        ),
+        (
+            vec![
+                Scripted::Plan(PlanReply {
+                    xml: PLAN.into(),
+                    rationale: String::new(),
+                }),
+                Scripted::Fail(Role::Judge, "timeout".into()),
+            ],
+            StopReason::ReasonerError,
+        ),
+        (
+            vec![
+                Scripted::Plan(PlanReply {
+                    xml: PLAN.into(),
+                    rationale: String::new(),
+                }),
+                Scripted::Judge(verdict(false)),
+                Scripted::Analyze(Flaws { items: vec![] }),
+                Scripted::Fail(Role::Modify, "garbled reply".into()),
+            ],
+            StopReason::NoValidModification,
+        ),
+    ] {
+        let reasoner = ScriptedReasoner::new(script);
+        let mut exec = FakeExec { flown: vec![] };
+        let mut db = ExperienceBase::open_in_memory().unwrap();
+        let report = run_loop(
+            "run-g",
+            1,
+            &mission(),
+            &LoopConfig::default(),
+            LoopContext {
+                reasoner: &reasoner,
+                executor: &mut exec,
+                oracle: None,
+                experience: Some(&mut db),
+                embedder: None,
+                on_iteration: None,
+            },
+        )
+        .unwrap();
+        assert_eq!(report.stop, stop, "{}", report.stop_detail);
+        assert!(!report.stop_detail.is_empty());
+        assert_ne!(db.runs().unwrap()[0].status, "running");
+    }
+}
