@@ -589,8 +589,472 @@ fn clip(s: &str) -> String {
     }
 }
 
-/// Judges one flight.
+/// Judges one flight: the rules below decide success; for a failure seen
+/// over the whole flight, [`diagnose`] then looks for the first node whose
+/// effect went wrong (a control node that stopped early, a move in the
+/// wrong direction or of the wrong length, a missing or misplaced leg) and
+/// names it and the cause.
 pub fn judge(
+    kind: EvidenceKind,
+    instruction: &str,
+    briefing: &str,
+    tree_xml: &str,
+    ev: &Evidence,
+) -> Judgment {
+    let j = judge_rules(kind, instruction, briefing, tree_xml, ev);
+    if kind == EvidenceKind::FinalState {
+        return j;
+    }
+    if j.success {
+        // The instruction's order of moves ("forward first, then left") is
+        // a rule too: a flight that reached the point by other legs failed.
+        let k = SceneKnowledge::from_briefing_text(briefing);
+        let legs = parse_instruction(instruction)
+            .ok()
+            .and_then(|i| motion_legs(&i, &k, ev));
+        return match legs {
+            Some(d)
+                if d.words.starts_with("Wrong order") || d.words.starts_with("Wrong direction") =>
+            {
+                Judgment {
+                    success: false,
+                    explanation: d.words,
+                    failing_node: d.node,
+                    layer: Some(d.layer),
+                    confidence: 0.7,
+                    evidence_line: d.line,
+                    cause: Some(
+                        if d.layer == "logic" {
+                            "wrong_order"
+                        } else {
+                            "wrong_leg"
+                        }
+                        .into(),
+                    ),
+                }
+            }
+            _ => j,
+        };
+    }
+    // Collisions, geofence breaches and no-fly-zone entries name their own
+    // step and cause.
+    if matches!(
+        j.cause.as_deref(),
+        Some("collision" | "frame_collision" | "geofence" | "nfz_entry")
+    ) {
+        return j;
+    }
+    let k = SceneKnowledge::from_briefing_text(briefing);
+    match diagnose(instruction, &k, tree_xml, ev) {
+        Some(d) => Judgment {
+            explanation: format!("{} {}", d.words, j.explanation),
+            failing_node: d.node.or(j.failing_node),
+            layer: Some(d.layer),
+            evidence_line: d.line.or(j.evidence_line),
+            ..j
+        },
+        None => j,
+    }
+}
+
+/// What [`diagnose`] found.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Diagnosis {
+    /// The first wrong node's path.
+    pub node: Option<String>,
+    /// The cause in words.
+    pub words: String,
+    /// Layer guess.
+    pub layer: &'static str,
+    /// Evidence line.
+    pub line: Option<usize>,
+}
+
+/// Finds the first node whose effect went wrong in a failed flight, from
+/// the node paths and positions of the evidence and the flown tree:
+///
+/// 1. **control flow**: a Fallback that stopped after a child succeeded
+///    while its later children (not alternatives of that child) never ran,
+///    or a Sequence that stopped after a child failed while a later child
+///    that is an alternative of it (same node) never ran;
+/// 2. **motion legs** of a mission of relative moves ("forward, then left
+///    to the target") or of a shape: the first translation that went the
+///    wrong way, stopped short or overshot, flew a later leg first (wrong
+///    order), or the leg no node flew (missing).
+pub fn diagnose(
+    instruction: &str,
+    k: &SceneKnowledge,
+    tree_xml: &str,
+    ev: &Evidence,
+) -> Option<Diagnosis> {
+    control_flow(tree_xml, ev).or_else(|| {
+        let intent = parse_instruction(instruction).ok()?;
+        motion_legs(&intent, k, ev)
+    })
+}
+
+fn line_of(ev: &Evidence, path: &str) -> Option<usize> {
+    ev.steps
+        .iter()
+        .find(|s| s.path.as_deref() == Some(path))
+        .map(|s| s.line)
+        .filter(|l| *l > 0)
+}
+
+fn is_control(id: &str) -> bool {
+    matches!(
+        id,
+        "Sequence" | "Fallback" | "ReactiveSequence" | "ReactiveFallback" | "SequenceWithMemory"
+    )
+}
+
+/// The action leaves under a node (ids), for "alternative" tests.
+fn leaf_ids(n: &srdrone_bt::document::XmlNode, out: &mut Vec<String>) {
+    if n.children.is_empty() {
+        out.push(n.id.clone());
+    }
+    for c in &n.children {
+        leaf_ids(c, out);
+    }
+}
+
+fn control_flow(tree_xml: &str, ev: &Evidence) -> Option<Diagnosis> {
+    let doc = srdrone_bt::parse::parse_str(tree_xml).ok()?;
+    let nodes = srdrone_bt::edit::node_paths_with_nodes(&doc);
+    let ran = |prefix: &str| {
+        ev.steps.iter().any(|s| {
+            s.path
+                .as_deref()
+                .is_some_and(|p| p == prefix || p.starts_with(&format!("{prefix}/")))
+        })
+    };
+    let outcome = |prefix: &str| -> Option<bool> {
+        // The last step under the child decides its result.
+        ev.steps
+            .iter()
+            .rev()
+            .find(|s| {
+                s.path
+                    .as_deref()
+                    .is_some_and(|p| p == prefix || p.starts_with(&format!("{prefix}/")))
+            })
+            .and_then(|s| s.ok)
+    };
+    for (path, n) in &nodes {
+        if !is_control(&n.id) || n.children.len() < 2 {
+            continue;
+        }
+        let child_paths: Vec<String> = n
+            .children
+            .iter()
+            .enumerate()
+            .map(|(i, c)| format!("{path}/{}[{i}]", c.id))
+            .collect();
+        let fallback = n.id.contains("Fallback");
+        for (i, cp) in child_paths.iter().enumerate() {
+            if !ran(cp) {
+                continue;
+            }
+            let later: Vec<usize> = (i + 1..child_paths.len())
+                .filter(|j| !ran(&child_paths[*j]))
+                .collect();
+            if later.len() + i + 1 != child_paths.len() || later.is_empty() {
+                continue;
+            }
+            let mut mine = Vec::new();
+            leaf_ids(&n.children[i], &mut mine);
+            let alternative = |j: usize| {
+                let mut theirs = Vec::new();
+                leaf_ids(&n.children[j], &mut theirs);
+                theirs.iter().any(|t| mine.contains(t))
+            };
+            let skipped: Vec<String> = later.iter().map(|j| n.children[*j].id.clone()).collect();
+            let what = n.children[i].id.clone();
+            match outcome(cp) {
+                Some(true) if fallback && later.iter().any(|j| !alternative(*j)) => {
+                    return Some(Diagnosis {
+                        node: Some(path.clone()),
+                        words: format!(
+                            "Wrong control flow: the Fallback {path} stopped after its child {what} succeeded, so {} never ran (a Fallback runs its children only until one succeeds; these steps needed a Sequence).",
+                            skipped.join(", ")
+                        ),
+                        layer: "logic",
+                        line: line_of(ev, cp),
+                    });
+                }
+                Some(false) if !fallback && later.iter().any(|j| alternative(*j)) => {
+                    return Some(Diagnosis {
+                        node: Some(path.clone()),
+                        words: format!(
+                            "Wrong control flow: the Sequence {path} stopped when its child {what} failed, so the alternative {} never ran (a Sequence stops at the first failure; trying alternatives needs a Fallback).",
+                            skipped.join(", ")
+                        ),
+                        layer: "logic",
+                        line: line_of(ev, cp),
+                    });
+                }
+                _ => {}
+            }
+        }
+    }
+    None
+}
+
+fn world_dir(d: crate::intent::Direction, yaw_deg: f64) -> Option<Vec3> {
+    use crate::intent::Direction as D;
+    let (b, a) = match d {
+        D::Forward => (1.0, 0.0),
+        D::Back => (-1.0, 0.0),
+        D::Left => (0.0, 1.0),
+        D::Right => (0.0, -1.0),
+        _ => return None,
+    };
+    let y = yaw_deg.to_radians();
+    Some(Vec3::new(
+        b * y.cos() - a * y.sin(),
+        b * y.sin() + a * y.cos(),
+        0.0,
+    ))
+}
+
+fn dir_words(v: Vec3) -> &'static str {
+    if v.x.abs() >= v.y.abs() {
+        if v.x >= 0.0 {
+            "+x (forward)"
+        } else {
+            "-x (back)"
+        }
+    } else if v.y >= 0.0 {
+        "+y (left)"
+    } else {
+        "-y (right)"
+    }
+}
+
+fn cos2(a: Vec3, b: Vec3) -> f64 {
+    let (na, nb) = (a.norm_xy(), b.norm_xy());
+    if na < 1e-6 || nb < 1e-6 {
+        return 0.0;
+    }
+    (a.x * b.x + a.y * b.y) / (na * nb)
+}
+
+fn is_translation(s: &EvStep) -> bool {
+    s.node_id.as_deref().is_some_and(|i| {
+        i.starts_with("Move") && i != "MoveUp" && i != "MoveDown" || i == "FlyToCoordinates"
+    })
+}
+
+fn motion_legs(intent: &MissionIntent, k: &SceneKnowledge, ev: &Evidence) -> Option<Diagnosis> {
+    let start = k.start.position;
+    // Translations with their start and end positions.
+    let mut legs: Vec<(&EvStep, Vec3, Vec3)> = Vec::new();
+    let mut prev = start;
+    for s in &ev.steps {
+        let Some(p) = s.pos else { continue };
+        if is_translation(s) && p.dist_xy(prev) >= 0.15 {
+            legs.push((s, prev, p));
+        }
+        prev = p;
+    }
+    let after = |s: &EvStep| -> Option<&EvStep> {
+        let i = ev.steps.iter().position(|x| std::ptr::eq(x, s))?;
+        ev.steps[i + 1..].iter().find(|x| x.path.is_some())
+    };
+    let found = |s: &EvStep, words: String| Diagnosis {
+        node: s.path.clone(),
+        words,
+        layer: "action",
+        line: Some(s.line).filter(|l| *l > 0),
+    };
+    // A mission of relative moves.
+    let moves: Vec<(Vec3, Option<Vec3>, crate::intent::Direction)> = intent
+        .steps
+        .iter()
+        .filter_map(|st| match st {
+            Step::Move { dir, to, .. } => Some((
+                world_dir(*dir, k.start.yaw_deg)?,
+                to.as_ref().and_then(|p| resolve(p, k)),
+                *dir,
+            )),
+            _ => None,
+        })
+        .collect();
+    if !moves.is_empty() {
+        for (i, (dir, target, d)) in moves.iter().enumerate() {
+            let Some((s, from, to)) = legs.get(i).copied() else {
+                let last = legs
+                    .last()
+                    .map(|l| l.0)
+                    .and_then(after)
+                    .or(ev.steps.last())?;
+                return Some(found(
+                    last,
+                    format!(
+                        "Missing action: no node flew the {} leg of the mission; {} ran in its place.",
+                        d.word(),
+                        last.node_id.as_deref().unwrap_or("the next node")
+                    ),
+                ));
+            };
+            let disp = to - from;
+            let c = cos2(disp, *dir);
+            if c < 0.7 {
+                let next = moves.get(i + 1).map(|m| m.0);
+                if next.is_some_and(|nd| cos2(disp, nd) > 0.9) {
+                    let later = legs[i + 1..].iter().any(|l| cos2(l.2 - l.1, *dir) > 0.9);
+                    return Some(found(
+                        s,
+                        if later {
+                            format!(
+                                "Wrong order: {} flew the {} leg before the {} leg it should come after.",
+                                s.node_id.as_deref().unwrap_or("a node"),
+                                dir_words(disp),
+                                d.word()
+                            )
+                        } else {
+                            format!(
+                                "Missing action: no node flew the {} leg; {} flew the next leg ({}) in its place.",
+                                d.word(),
+                                s.node_id.as_deref().unwrap_or("a node"),
+                                dir_words(disp)
+                            )
+                        },
+                    ));
+                }
+                return Some(found(
+                    s,
+                    format!(
+                        "Wrong direction: {} moved {} m toward {} instead of {} ({}).",
+                        s.node_id.as_deref().unwrap_or("a node"),
+                        f(disp.norm_xy()),
+                        dir_words(disp),
+                        d.word(),
+                        dir_words(*dir)
+                    ),
+                ));
+            }
+            if let Some(t) = target {
+                let need = *t - from;
+                let along = disp.norm_xy() * cos2(disp, need);
+                if to.dist_xy(*t) > 0.3 && need.norm_xy() > 0.3 {
+                    return Some(found(
+                        s,
+                        if along < need.norm_xy() {
+                            format!(
+                                "Wrong distance: {} stopped short of ({}, {}): it flew {} m of the {} m needed (too short).",
+                                s.node_id.as_deref().unwrap_or("a node"),
+                                f(t.x),
+                                f(t.y),
+                                f(along),
+                                f(need.norm_xy())
+                            )
+                        } else {
+                            format!(
+                                "Wrong distance: {} flew {} m where {} m were needed and overshot ({}, {}) (too far).",
+                                s.node_id.as_deref().unwrap_or("a node"),
+                                f(along),
+                                f(need.norm_xy()),
+                                f(t.x),
+                                f(t.y)
+                            )
+                        },
+                    ));
+                }
+            }
+        }
+        return None;
+    }
+    // A shape: corners visited cyclically from the start.
+    let corners = intent.steps.iter().find_map(|st| match st {
+        Step::Shape { shape, center, .. } => {
+            let c = center.as_ref().and_then(|p| resolve(p, k))?;
+            match shape {
+                PathShape::Square { side } => Some(rect_pts(c, *side, *side)),
+                PathShape::Rectangle { length, width } => Some(rect_pts(c, *length, *width)),
+                _ => None,
+            }
+        }
+        _ => None,
+    })?;
+    let n = corners.len();
+    let mut at = (0..n).min_by(|a, b| {
+        corners[*a]
+            .dist_xy(start)
+            .total_cmp(&corners[*b].dist_xy(start))
+    })?;
+    let mut visited = vec![false; n];
+    visited[at] = true;
+    for &(s, from, to) in &legs {
+        if let Some(j) = (0..n).find(|j| !visited[*j] && corners[*j].dist_xy(to) <= 0.3) {
+            visited[j] = true;
+            at = j;
+            continue;
+        }
+        if corners[at].dist_xy(to) <= 0.3 {
+            continue;
+        }
+        // The best adjacent unvisited corner.
+        let cand: Vec<usize> = [(at + 1) % n, (at + n - 1) % n]
+            .into_iter()
+            .filter(|j| !visited[*j])
+            .collect();
+        let disp = to - from;
+        let best = cand.iter().copied().max_by(|a, b| {
+            cos2(disp, corners[*a] - from).total_cmp(&cos2(disp, corners[*b] - from))
+        });
+        let Some(b) = best else { continue };
+        let need = corners[b] - from;
+        let c = cos2(disp, need);
+        let along = disp.norm_xy() * c;
+        let q = corners[b];
+        return Some(found(
+            s,
+            if c > 0.9 && along < need.norm_xy() {
+                format!(
+                    "Wrong distance: {} stopped short of corner ({}, {}): {} m of the {} m side (too short).",
+                    s.node_id.as_deref().unwrap_or("a node"),
+                    f(q.x),
+                    f(q.y),
+                    f(along),
+                    f(need.norm_xy())
+                )
+            } else if c > 0.9 {
+                format!(
+                    "Wrong distance: {} flew past corner ({}, {}) (too far).",
+                    s.node_id.as_deref().unwrap_or("a node"),
+                    f(q.x),
+                    f(q.y)
+                )
+            } else {
+                format!(
+                    "Wrong direction: {} moved toward {} away from the square's next corner ({}, {}).",
+                    s.node_id.as_deref().unwrap_or("a node"),
+                    dir_words(disp),
+                    f(q.x),
+                    f(q.y)
+                )
+            },
+        ));
+    }
+    if visited.iter().all(|v| *v) {
+        return None;
+    }
+    let last = legs
+        .last()
+        .map(|l| l.0)
+        .and_then(after)
+        .or(ev.steps.last())?;
+    Some(found(
+        last,
+        format!(
+            "Missing action: no node flew to the remaining corner(s) of the square; {} ran in their place.",
+            last.node_id.as_deref().unwrap_or("the next node")
+        ),
+    ))
+}
+
+fn judge_rules(
     kind: EvidenceKind,
     instruction: &str,
     briefing: &str,
@@ -1332,6 +1796,64 @@ mod tests {
         assert!(!jd.success);
         assert_eq!(jd.cause.as_deref(), Some("no_crossing"));
         assert_eq!(jd.evidence_line, Some(1));
+    }
+
+    #[test]
+    fn diagnosis_names_the_control_node_and_the_wrong_leg() {
+        // A Fallback where a Sequence was needed: only TakeOff ran.
+        let tree = r#"<root BTCPP_format="4"><BehaviorTree ID="MainTree"><Fallback>
+            <TakeOff takeoff_target="0;0;1.2"/><MoveForward MoveForward_distance="2"/><Land/>
+            </Fallback></BehaviorTree></root>"#;
+        let ev = Evidence::from_text(
+            "1. During [0, 2 s]: The drone TakeOff (MainTree/Fallback[0]/TakeOff[0]) succeeded, took off to NWU(0.00, 0.00, 1.20).\n",
+        );
+        let k = SceneKnowledge::from_briefing_text("The target point is at (2, 2).");
+        let d = diagnose(
+            "Fly forward first, then fly left to the target point.",
+            &k,
+            tree,
+            &ev,
+        )
+        .unwrap();
+        assert_eq!(d.node.as_deref(), Some("MainTree/Fallback[0]"));
+        assert!(d.words.contains("Fallback"), "{}", d.words);
+        // Back instead of forward: the move is blamed, in the Exp words.
+        let tree = r#"<root BTCPP_format="4"><BehaviorTree ID="MainTree"><Sequence>
+            <TakeOff takeoff_target="0;0;1.2"/><MoveBack MoveBack_distance="2"/><MoveLeft MoveLeft_distance="2"/><Land/>
+            </Sequence></BehaviorTree></root>"#;
+        let text = "1. During [0, 2 s]: The drone TakeOff (MainTree/Sequence[0]/TakeOff[0]) succeeded, took off to NWU(0.00, 0.00, 1.20).\n\
+                    2. During [2, 5 s]: The drone MoveBack (MainTree/Sequence[0]/MoveBack[1]) succeeded, moved back 2 m to NWU(-2.00, 0.00, 1.20).\n\
+                    3. During [5, 8 s]: The drone MoveLeft (MainTree/Sequence[0]/MoveLeft[2]) succeeded, moved left 2 m to NWU(-2.00, 2.00, 1.20).\n";
+        let j = judge(
+            EvidenceKind::Continuous,
+            "Fly forward first, then fly left to the target point.",
+            "The target point is at (2, 2).",
+            tree,
+            &Evidence::from_text(text),
+        );
+        assert!(!j.success);
+        assert_eq!(
+            j.failing_node.as_deref(),
+            Some("MainTree/Sequence[0]/MoveBack[1]")
+        );
+        assert!(
+            j.explanation.starts_with("Wrong direction"),
+            "{}",
+            j.explanation
+        );
+        // The final state alone cannot say which node: no diagnosis.
+        let fin = judge(
+            EvidenceKind::FinalState,
+            "Fly forward first, then fly left to the target point.",
+            "The target point is at (2, 2).",
+            tree,
+            &Evidence::from_text("Final state: NWU(-2.00, 2.00, 0.00), landed.\n"),
+        );
+        assert!(
+            !fin.explanation.contains("Wrong direction"),
+            "{}",
+            fin.explanation
+        );
     }
 
     #[test]
