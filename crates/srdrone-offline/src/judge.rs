@@ -687,9 +687,95 @@ pub fn diagnose(
     tree_xml: &str,
     ev: &Evidence,
 ) -> Option<Diagnosis> {
-    control_flow(tree_xml, ev).or_else(|| {
-        let intent = parse_instruction(instruction).ok()?;
-        motion_legs(&intent, k, ev)
+    fast_turn_before_detect(ev)
+        .or_else(|| control_flow(tree_xml, ev))
+        .or_else(|| no_search(tree_xml, ev))
+        .or_else(|| {
+            let intent = parse_instruction(instruction).ok()?;
+            motion_legs(&intent, k, ev)
+        })
+}
+
+/// The turn angle a T_sem line reports ("turned left 90°"), degrees.
+fn turned_deg(text: &str) -> Option<f64> {
+    let l = normalise(text);
+    let i = l.find("turned ")?;
+    numbers(&l[i..]).first().map(|(_, v)| v.abs())
+}
+
+/// A detector that failed right after a turn of 80° or more (whose
+/// camera was still swinging or pointing away): the turn is to blame.
+fn fast_turn_before_detect(ev: &Evidence) -> Option<Diagnosis> {
+    for w in ev.steps.windows(2) {
+        let (t, d) = (&w[0], &w[1]);
+        if is_detector(d.node_id.as_deref())
+            && d.ok == Some(false)
+            && t.node_id.as_deref().is_some_and(|i| i.starts_with("Turn"))
+        {
+            let deg = turned_deg(&t.text).unwrap_or(0.0);
+            if deg >= 80.0 {
+                return Some(Diagnosis {
+                    node: t.path.clone(),
+                    words: format!(
+                        "Detect after fast turn: {} ran right after {} turned {} deg, so the camera was pointing away (blurred, still turning) and found nothing.",
+                        d.node_id.as_deref().unwrap_or("the detector"),
+                        t.node_id.as_deref().unwrap_or("a turn"),
+                        f(deg)
+                    ),
+                    layer: "action",
+                    line: Some(t.line).filter(|l| *l > 0),
+                });
+            }
+        }
+    }
+    None
+}
+
+/// Every detector run failed and none of them sits in a search (a retry or
+/// repeat loop, or a sequence with a turn that sweeps the camera).
+fn no_search(tree_xml: &str, ev: &Evidence) -> Option<Diagnosis> {
+    let dets: Vec<&EvStep> = ev
+        .steps
+        .iter()
+        .filter(|s| is_detector(s.node_id.as_deref()))
+        .collect();
+    if dets.is_empty() || dets.iter().any(|s| s.ok != Some(false)) {
+        return None;
+    }
+    let doc = srdrone_bt::parse::parse_str(tree_xml).ok()?;
+    let nodes = srdrone_bt::edit::node_paths_with_nodes(&doc);
+    let d = dets.last()?;
+    let path = d.path.as_deref()?;
+    let looped = path.contains("RetryUntilSuccessful")
+        || path.contains("Repeat")
+        || path.contains("KeepRunningUntilFailure");
+    let parent = path.rsplit_once('/').map(|(h, _)| h.to_string())?;
+    let sweeps = nodes.iter().any(|(p, n)| {
+        p.starts_with(&format!("{parent}/")) && (n.id.starts_with("Turn") || n.id == "SetYawAngle")
+    });
+    if looped && sweeps {
+        return None;
+    }
+    Some(if !looped {
+        Diagnosis {
+            node: Some(parent.clone()),
+            words: format!(
+                "No search: {} ran without a search loop around it (no retry or repeat that turns and looks again), so the object was never found.",
+                d.node_id.as_deref().unwrap_or("the detector")
+            ),
+            layer: "logic",
+            line: Some(d.line).filter(|l| *l > 0),
+        }
+    } else {
+        Diagnosis {
+            node: d.path.clone(),
+            words: format!(
+                "No search sweep: the loop around {} has no sweep turn, so every attempt looked the same way and the object was never found.",
+                d.node_id.as_deref().unwrap_or("the detector")
+            ),
+            layer: "logic",
+            line: Some(d.line).filter(|l| *l > 0),
+        }
     })
 }
 
@@ -1447,6 +1533,32 @@ fn check_step(
                 .iter()
                 .find(|s| s.events.iter().any(|e| e.kind == "passed_over"));
             if let Some(s) = over {
+                // At the height the instruction asks for?
+                let z = s.pos.map(|p| p.z);
+                if let (Some(w), Some(z)) = (intent.altitude, z) {
+                    if (z - w).abs() > 0.3 && whole {
+                        // The first node that put the drone at that height.
+                        let first = ev
+                            .steps
+                            .iter()
+                            .find(|x| x.pos.is_some_and(|p| (p.z - z).abs() < 0.15))
+                            .unwrap_or(s);
+                        return Err(Judgment::fail(
+                            "wrong_altitude",
+                            format!(
+                                "Wrong altitude: the drone passed over the obstacle at {} m instead of {} m ({}); {} set that height ({}).",
+                                f(z),
+                                f(w),
+                                if z > w { "too high" } else { "too low" },
+                                first.node_id.as_deref().unwrap_or("a node"),
+                                cite(first)
+                            ),
+                            Some(first),
+                            "action",
+                            conf,
+                        ));
+                    }
+                }
                 return Ok(Some(s.line));
             }
             let obstacle = k.objects.iter().find(|o| {

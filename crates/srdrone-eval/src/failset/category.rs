@@ -10,7 +10,8 @@
 //! this is a deterministic stand-in. Cues are short and specific, so an
 //! explanation that lists every possible cause names several categories —
 //! it still counts, which is why Exp is reported next to Det and Loc and
-//! never alone.)
+//! never alone. A bare "missing" is not a cue of `missing_action`: "missing
+//! search" must not name it.)
 
 use serde::{Deserialize, Serialize};
 
@@ -108,7 +109,15 @@ impl CauseCategory {
                 "not far enough",
             ],
             CauseCategory::MissingAction => &[
-                "missing",
+                "missing action",
+                "missing node",
+                "missing step",
+                "missing move",
+                "missing leg",
+                "missing waypoint",
+                "is missing",
+                "are missing",
+                "was missing",
                 "never flew to",
                 "skipped",
                 "omitted",
@@ -237,6 +246,8 @@ mod tests {
             !CauseCategory::WrongControlFlow.named_in("MainTree/Sequence[0]/Land[2] landed early")
         );
         assert!(CauseCategory::WrongControlFlow.named_in("the Sequence should be a Fallback"));
+        assert!(CauseCategory::MissingAction.named_in("Missing action: no node flew the left leg"));
+        assert!(!CauseCategory::MissingAction.named_in("No search: missing search loop"));
         assert_eq!(
             categories_named("Collided with box-1"),
             vec![CauseCategory::Collision]
