@@ -548,7 +548,7 @@ fn leg_start(doc: &Document, k: &SceneKnowledge, path: Option<&str>) -> Option<V
 }
 
 /// Contact points of the collisions the evidence reports
-/// (`COLLIDED with box-1 at NWU(1.40, 0.00, 1.50) …`).
+/// (`COLLIDED with box-1 at (1.7, 0.01, 1.53) at 5.2 s …`, or `NWU(…)`).
 fn contact_points(ev: &Evidence) -> Vec<Vec3> {
     let mut out = Vec::new();
     for s in &ev.steps {
@@ -558,8 +558,8 @@ fn contact_points(ev: &Evidence) -> Vec<Vec3> {
                 continue;
             };
             let rest = &l[i..];
-            let Some(j) = rest.find("nwu(") else { continue };
-            let inner = &rest[j + 4..];
+            let Some(j) = rest.find('(') else { continue };
+            let inner = &rest[j + 1..];
             let Some(k) = inner.find(')') else { continue };
             let n: Vec<f64> = inner[..k]
                 .split(',')

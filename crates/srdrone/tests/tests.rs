@@ -7,4 +7,5 @@ mod eval_cli;
 mod exec_cli;
 mod mavlink_cli;
 mod profile_cli;
+mod run_cli;
 mod util;

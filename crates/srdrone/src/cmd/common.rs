@@ -5,7 +5,7 @@
 use std::path::{Path, PathBuf};
 
 use anyhow::Context;
-use srdrone_drone::{EnvelopeMode, ExecOptions, Profile};
+use srdrone_drone::{EnvelopeMode, ExecError, ExecOptions, Profile};
 use srdrone_msg::{FlightLog, Task};
 use srdrone_reason::{from_spec, resolve_spec, Reasoner, SpecContext};
 use srdrone_refine::{FlightExecutor, Mission, RunReport, TextEmbedder};
@@ -83,6 +83,123 @@ impl SimExecutor {
 impl FlightExecutor for SimExecutor {
     fn fly(&mut self, plan_xml: &str, _iteration: u32) -> Result<FlightLog, String> {
         srdrone_drone::fly(&self.task, plan_xml, &self.opts).map_err(|e| e.to_string())
+    }
+}
+
+/// Flies `plan` for `task` on a MAVLink vehicle at `url`, with the same
+/// validation, envelope and recorder as the simulator path.
+pub fn fly_mavlink(
+    task: &srdrone_msg::Task,
+    plan: &str,
+    url: &str,
+    opts: &ExecOptions,
+    profile: &Profile,
+) -> Result<FlightLog, ExecError> {
+    use std::cell::RefCell;
+    use std::rc::Rc;
+    srdrone_drone::validate_plan(plan, profile)?;
+    let v = srdrone_mavlink::connect(url, srdrone_mavlink::ConnectOptions::default())
+        .map_err(|e| ExecError::Options(format!("connecting to mavlink:{url}: {e}")))?;
+    let mut world = srdrone_sim::instantiate(task, opts.seed)
+        .map_err(|e| ExecError::Options(format!("task world for seed {}: {e}", opts.seed)))?;
+    world.room = task.room;
+    let radius = profile.sim_params().radius_m;
+    let mut envelope =
+        srdrone_drone::Envelope::new(opts.envelope, task.room, radius, &profile.limits);
+    envelope.add_zones_from(&srdrone_msg::Scene {
+        room: task.room,
+        objects: task.briefing.objects.clone(),
+    });
+    envelope.add_zones_from(&world);
+    let header = srdrone_msg::FlightHeader {
+        schema_version: srdrone_msg::FLIGHT_LOG_SCHEMA_VERSION,
+        task_id: Some(task.id.clone()),
+        instruction: Some(task.instruction.clone()),
+        seed: opts.seed,
+        plan_xml: String::new(),
+        profile: String::new(),
+        vehicle: String::new(),
+        envelope: String::new(),
+        start: task.start,
+        briefing: task.briefing.clone(),
+        world,
+        telemetry_period_us: srdrone_drone::exec::CONTROL_PERIOD_US,
+    };
+    let vehicle: Rc<RefCell<dyn srdrone_msg::Vehicle>> = Rc::new(RefCell::new(v));
+    srdrone_drone::fly_vehicle(
+        vehicle,
+        plan,
+        srdrone_drone::VehicleFlight {
+            header,
+            profile: profile.clone(),
+            envelope,
+            time_limit_s: opts.time_limit_s,
+            record_transitions: opts.record_transitions,
+            settle_s: opts.settle_s,
+        },
+    )
+}
+
+/// A MAVLink vehicle as the loop's executor: every iteration connects to
+/// `url` and flies the plan with the same validation, envelope and
+/// recorder as the simulator path (the task's world for the seed is only
+/// recorded for the oracle). Between iterations the vehicle must be back at
+/// the task's start (the loop does not move it there).
+pub struct MavlinkExecutor {
+    /// The task.
+    pub task: Task,
+    /// The MAVLink URL (`udpin:…`, `udpout:…`, `tcpout:…`).
+    pub url: String,
+    /// Executor options (seed, envelope, profile).
+    pub opts: ExecOptions,
+    /// The resolved profile.
+    pub profile: Profile,
+}
+
+impl MavlinkExecutor {
+    /// An executor for `task` on the vehicle at `url`.
+    pub fn new(task: Task, url: &str, seed: u64, envelope: EnvelopeMode) -> anyhow::Result<Self> {
+        let profile = profile_of(&task)?;
+        Ok(MavlinkExecutor {
+            task,
+            url: url.to_string(),
+            opts: ExecOptions {
+                seed,
+                envelope,
+                profile: Some(profile.clone()),
+                profiles_dir: profiles_dir(),
+                ..ExecOptions::default()
+            },
+            profile,
+        })
+    }
+}
+
+impl FlightExecutor for MavlinkExecutor {
+    fn fly(&mut self, plan_xml: &str, _iteration: u32) -> Result<FlightLog, String> {
+        fly_mavlink(&self.task, plan_xml, &self.url, &self.opts, &self.profile)
+            .map_err(|e| e.to_string())
+    }
+}
+
+/// The loop's executor named by `--vehicle`: `sim` or `mavlink:URL`.
+pub fn executor(
+    vehicle: &str,
+    task: &Task,
+    seed: u64,
+    envelope: EnvelopeMode,
+) -> anyhow::Result<Box<dyn FlightExecutor>> {
+    match vehicle {
+        "sim" => Ok(Box::new(SimExecutor::new(task.clone(), seed, envelope)?)),
+        v => match v.strip_prefix("mavlink:") {
+            Some(url) if !url.is_empty() => Ok(Box::new(MavlinkExecutor::new(
+                task.clone(),
+                url,
+                seed,
+                envelope,
+            )?)),
+            _ => anyhow::bail!("unknown --vehicle `{v}`; valid: sim, mavlink:URL"),
+        },
     }
 }
 

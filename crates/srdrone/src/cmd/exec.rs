@@ -7,6 +7,8 @@ use std::process::ExitCode;
 
 use anyhow::Context;
 use serde_json::json;
+
+use super::common::fly_mavlink;
 use srdrone_drone::{fly, EnvelopeMode, ExecError, ExecOptions, Profile};
 use srdrone_msg::{ActionStatus, EventKind, FlightLog};
 
@@ -47,60 +49,6 @@ pub struct Args {
     /// One JSON object on stdout.
     #[arg(long)]
     pub json: bool,
-}
-
-/// Flies `plan` for `task` on a MAVLink vehicle at `url`, with the same
-/// validation, envelope and recorder as the simulator path.
-fn fly_mavlink(
-    task: &srdrone_msg::Task,
-    plan: &str,
-    url: &str,
-    opts: &ExecOptions,
-    profile: &Profile,
-) -> Result<FlightLog, ExecError> {
-    use std::cell::RefCell;
-    use std::rc::Rc;
-    srdrone_drone::validate_plan(plan, profile)?;
-    let v = srdrone_mavlink::connect(url, srdrone_mavlink::ConnectOptions::default())
-        .map_err(|e| ExecError::Options(format!("connecting to mavlink:{url}: {e}")))?;
-    let mut world = srdrone_sim::instantiate(task, opts.seed)
-        .map_err(|e| ExecError::Options(format!("task world for seed {}: {e}", opts.seed)))?;
-    world.room = task.room;
-    let radius = profile.sim_params().radius_m;
-    let mut envelope =
-        srdrone_drone::Envelope::new(opts.envelope, task.room, radius, &profile.limits);
-    envelope.add_zones_from(&srdrone_msg::Scene {
-        room: task.room,
-        objects: task.briefing.objects.clone(),
-    });
-    envelope.add_zones_from(&world);
-    let header = srdrone_msg::FlightHeader {
-        schema_version: srdrone_msg::FLIGHT_LOG_SCHEMA_VERSION,
-        task_id: Some(task.id.clone()),
-        instruction: Some(task.instruction.clone()),
-        seed: opts.seed,
-        plan_xml: String::new(),
-        profile: String::new(),
-        vehicle: String::new(),
-        envelope: String::new(),
-        start: task.start,
-        briefing: task.briefing.clone(),
-        world,
-        telemetry_period_us: srdrone_drone::exec::CONTROL_PERIOD_US,
-    };
-    let vehicle: Rc<RefCell<dyn srdrone_msg::Vehicle>> = Rc::new(RefCell::new(v));
-    srdrone_drone::fly_vehicle(
-        vehicle,
-        plan,
-        srdrone_drone::VehicleFlight {
-            header,
-            profile: profile.clone(),
-            envelope,
-            time_limit_s: opts.time_limit_s,
-            record_transitions: opts.record_transitions,
-            settle_s: opts.settle_s,
-        },
-    )
 }
 
 fn parse_mode(s: &str) -> Result<EnvelopeMode, String> {

@@ -25,6 +25,16 @@ pub struct Args {
     /// objects are used (its own instruction and success spec are ignored).
     #[arg(long)]
     pub scene: Option<PathBuf>,
+    /// Start from this plan (BehaviorTree.CPP v4 XML) instead of asking the
+    /// reasoner to plan: the loop flies it, judges it and refines it.
+    #[arg(long)]
+    pub plan: Option<PathBuf>,
+    /// Vehicle: `sim` (the built-in simulator, default) or `mavlink:URL`
+    /// (e.g. `mavlink:udpin:0.0.0.0:14540` for PX4 SITL or `srdrone sim
+    /// serve`); every iteration connects and flies over MAVLink, and the
+    /// vehicle must be back at the task's start before each one.
+    #[arg(long, default_value = "sim")]
+    pub vehicle: String,
     /// Reasoner spec (`offline`, `openai:MODEL`, `replay:FILE`, …); default
     /// `SRDRONE_LLM` or `offline`.
     #[arg(long)]
@@ -94,9 +104,16 @@ pub fn run(args: Args) -> anyhow::Result<ExitCode> {
         }
         _ => anyhow::bail!("give --task FILE, or --instruction TEXT with --scene FILE"),
     };
+    let initial_plan = match &args.plan {
+        Some(p) => Some(
+            std::fs::read_to_string(p)
+                .with_context(|| format!("reading --plan {}", p.display()))?,
+        ),
+        None => None,
+    };
     let reasoner = common::reasoner(args.llm.as_deref(), args.record.as_deref())?;
     let mission = common::mission_of(&task)?;
-    let mut exec = common::SimExecutor::new(task.clone(), args.seed, env)?;
+    let mut exec = common::executor(&args.vehicle, &task, args.seed, env)?;
     let task_for_oracle = task.clone();
     let oracle =
         move |log: &srdrone_msg::FlightLog| srdrone_eval::oracle::check(&task_for_oracle, log);
@@ -121,6 +138,7 @@ pub fn run(args: Args) -> anyhow::Result<ExitCode> {
         max_refinements: args.iterations,
         evaluator,
         hierarchical: !args.no_hier,
+        initial_plan,
         ..LoopConfig::default()
     };
     let json = args.json;
@@ -129,6 +147,17 @@ pub fn run(args: Args) -> anyhow::Result<ExitCode> {
             return;
         }
         println!("== iteration {}", it.iteration);
+        if !it.rejected.is_empty() {
+            println!(
+                "-- rejected by validation before this plan ({})",
+                it.rejected.len()
+            );
+            for issues in &it.rejected {
+                for i in issues {
+                    println!("  {}: {}", i.code, i.message);
+                }
+            }
+        }
         if !it.diff.is_empty() {
             println!("-- tree diff");
             for d in &it.diff {
@@ -188,7 +217,7 @@ pub fn run(args: Args) -> anyhow::Result<ExitCode> {
         &cfg,
         LoopContext {
             reasoner: reasoner.as_ref(),
-            executor: &mut exec,
+            executor: exec.as_mut(),
             oracle: if with_oracle { Some(&oracle) } else { None },
             experience: db.as_mut(),
             embedder: embedder
@@ -217,6 +246,8 @@ pub fn run(args: Args) -> anyhow::Result<ExitCode> {
             "stop": report.stop,
             "stop_detail": report.stop_detail,
             "iterations": report.iterations.len(),
+            "from_given_plan": report.from_given_plan,
+            "vehicle": args.vehicle,
             "first_oracle_success": report.first_oracle_success(),
             "judged": report.iterations.iter().map(|i| i.verdict.success).collect::<Vec<_>>(),
             "oracle": report.iterations.iter().map(|i| i.oracle.as_ref().map(|o| o.success)).collect::<Vec<_>>(),
