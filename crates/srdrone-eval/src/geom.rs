@@ -8,6 +8,10 @@ use srdrone_msg::{Shape, Vec3};
 
 /// Horizontal distance from `p` to the segment `a`–`b`.
 pub fn dist_point_segment_2d(p: [f64; 2], a: [f64; 2], b: [f64; 2]) -> f64 {
+    dist2_point_segment_2d(p, a, b).sqrt()
+}
+
+fn dist2_point_segment_2d(p: [f64; 2], a: [f64; 2], b: [f64; 2]) -> f64 {
     let (dx, dy) = (b[0] - a[0], b[1] - a[1]);
     let len2 = dx * dx + dy * dy;
     let t = if len2 <= f64::EPSILON {
@@ -16,7 +20,7 @@ pub fn dist_point_segment_2d(p: [f64; 2], a: [f64; 2], b: [f64; 2]) -> f64 {
         (((p[0] - a[0]) * dx + (p[1] - a[1]) * dy) / len2).clamp(0.0, 1.0)
     };
     let (cx, cy) = (a[0] + t * dx, a[1] + t * dy);
-    ((p[0] - cx).powi(2) + (p[1] - cy).powi(2)).sqrt()
+    (p[0] - cx).powi(2) + (p[1] - cy).powi(2)
 }
 
 /// Horizontal distance from `p` to a polyline (closed: the last vertex
@@ -26,14 +30,15 @@ pub fn dist_point_polyline_2d(p: [f64; 2], path: &[[f64; 2]], closed: bool) -> f
         [] => f64::INFINITY,
         [only] => ((p[0] - only[0]).powi(2) + (p[1] - only[1]).powi(2)).sqrt(),
         _ => {
+            // Squared distances, one square root at the end.
             let mut best = f64::INFINITY;
             for w in path.windows(2) {
-                best = best.min(dist_point_segment_2d(p, w[0], w[1]));
+                best = best.min(dist2_point_segment_2d(p, w[0], w[1]));
             }
             if closed {
-                best = best.min(dist_point_segment_2d(p, path[path.len() - 1], path[0]));
+                best = best.min(dist2_point_segment_2d(p, path[path.len() - 1], path[0]));
             }
-            best
+            best.sqrt()
         }
     }
 }

@@ -96,7 +96,9 @@ fn every_critical_event_of_the_failure_set_is_in_t_sem() {
         let task = tasks.iter().find(|t| t.id == l.task).unwrap();
         let log = fly(task, &l.plan_xml, l.seed);
         let verdict = oracle::check(task, &log);
-        let sem = cmsr::narrate(&Trace::from_log(&log), &log);
+        let trace = Trace::from_log(&log);
+        let sem = cmsr::narrate(&trace, &log);
+        let pct = tokens::token_report(&log, &trace, &sem).t_sem_percent_of_raw();
         let events = critical::critical_events(&log);
         let missing = critical::missing_events(&log, &sem);
         let kinds: Vec<String> = events.iter().map(|e| e.kind.clone()).collect();
@@ -105,12 +107,22 @@ fn every_critical_event_of_the_failure_set_is_in_t_sem() {
             verdict.success != l.failed_by_oracle,
             kinds,
             missing,
+            pct,
         )
     });
+    // The size of T_sem on these flights is reported, not asserted: the
+    // shortest ones (a crash 4 s after take-off) exceed 2 %.
+    let over = results.iter().filter(|r| r.4 > 2.0).count();
+    let max = results.iter().map(|r| r.4).fold(0.0, f64::max);
+    eprintln!(
+        "failure set: largest T_sem {max:.2} % of the raw stream; {} of {} flights above 2 %",
+        over,
+        results.len()
+    );
     let mut total = 0;
     let mut by_kind: std::collections::BTreeMap<String, usize> = Default::default();
     let mut problems = Vec::new();
-    for (id, label_holds, kinds, missing) in &results {
+    for (id, label_holds, kinds, missing, _) in &results {
         if !label_holds {
             problems.push(format!("{id}: re-flown verdict differs from the label"));
         }
@@ -131,4 +143,48 @@ fn every_critical_event_of_the_failure_set_is_in_t_sem() {
         );
     }
     assert!(total > 1000, "{total} critical events: {by_kind:?}");
+}
+
+#[test]
+fn a_crash_log_cut_short_narrates_up_to_the_crash_and_a_corrupt_line_is_named() {
+    let dir = root().join("data/failset");
+    let labels = failset::read_labels(&dir).unwrap();
+    let tasks = tasks();
+    let (label, log) = labels
+        .iter()
+        .filter(|l| l.oracle_reason.contains("collid") || l.task == "T08")
+        .find_map(|l| {
+            let task = tasks.iter().find(|t| t.id == l.task).unwrap();
+            let log = fly(task, &l.plan_xml, l.seed);
+            log.end
+                .as_ref()
+                .is_some_and(|e| e.crashed)
+                .then_some((l.clone(), log))
+        })
+        .expect("a crash flight in the failure set");
+    let text = log.to_jsonl_string();
+    // Cut right after the collision record, in the middle of the next line:
+    // no end record, a truncated last line.
+    let lines: Vec<&str> = text.lines().collect();
+    let hit = lines
+        .iter()
+        .position(|l| l.contains("\"collision\""))
+        .expect("a collision record");
+    let mut cut: String = lines[..=hit].iter().map(|l| format!("{l}\n")).collect();
+    if let Some(next) = lines.get(hit + 1) {
+        cut.push_str(&next[..next.len() / 2]);
+    }
+    let partial = FlightLog::read_jsonl(cut.as_bytes(), true).unwrap();
+    assert!(partial.end.is_none());
+    let sem = cmsr::narrate(&Trace::from_log(&partial), &partial);
+    let t = sem.text();
+    assert!(sem.truncated, "{}", label.flight_id);
+    assert!(t.contains("COLLIDED with"), "{t}");
+    assert!(t.contains("without an end record (cut short)"), "{t}");
+    assert!(critical::missing_events(&partial, &sem).is_empty(), "{t}");
+    // A corrupt line in the middle is an error naming it.
+    let mut bad: Vec<String> = lines.iter().map(|l| l.to_string()).collect();
+    bad[3] = "{\"type\": \"telemetry\", \"t_us\": \"soon\"}".into();
+    let err = FlightLog::read_jsonl(bad.join("\n").as_bytes(), true).unwrap_err();
+    assert!(err.to_string().contains("line 4"), "{err}");
 }

@@ -689,6 +689,7 @@ pub fn diagnose(
 ) -> Option<Diagnosis> {
     fast_turn_before_detect(ev)
         .or_else(|| control_flow(tree_xml, ev))
+        .or_else(|| odd_sibling(tree_xml, ev))
         .or_else(|| no_search(tree_xml, ev))
         .or_else(|| {
             let intent = parse_instruction(instruction).ok()?;
@@ -731,6 +732,71 @@ fn fast_turn_before_detect(ev: &Evidence) -> Option<Diagnosis> {
     None
 }
 
+/// A repeated pattern (the sweep steps of a Fallback or Sequence, each
+/// `Sequence[FlyToCoordinates, DownDetect2D]`) where one step that ran
+/// lacks a node all its siblings have: that node is missing there.
+fn odd_sibling(tree_xml: &str, ev: &Evidence) -> Option<Diagnosis> {
+    let doc = srdrone_bt::parse::parse_str(tree_xml).ok()?;
+    let nodes = srdrone_bt::edit::node_paths_with_nodes(&doc);
+    let ids = |n: &srdrone_bt::document::XmlNode| -> Vec<String> {
+        n.children.iter().map(|c| c.id.clone()).collect()
+    };
+    for (path, n) in &nodes {
+        let composite: Vec<usize> = (0..n.children.len())
+            .filter(|i| !n.children[*i].children.is_empty())
+            .collect();
+        if composite.len() < 3 {
+            continue;
+        }
+        // The pattern most children share.
+        let pats: Vec<Vec<String>> = composite.iter().map(|i| ids(&n.children[*i])).collect();
+        let best = pats
+            .iter()
+            .max_by_key(|p| pats.iter().filter(|q| q == p).count())?;
+        if pats.iter().filter(|q| *q == best).count() + 1 < composite.len() {
+            continue;
+        }
+        for (k, i) in composite.iter().enumerate() {
+            let mine = &pats[k];
+            if mine == best || mine.len() + 1 != best.len() {
+                continue;
+            }
+            let child = format!("{path}/{}[{i}]", n.children[*i].id);
+            let ran = ev.steps.iter().any(|s| {
+                s.path
+                    .as_deref()
+                    .is_some_and(|p| p.starts_with(&format!("{child}/")))
+            });
+            if !ran {
+                continue;
+            }
+            // Where the missing node would stand.
+            let at = (0..best.len())
+                .find(|j| mine.get(*j) != Some(&best[*j]))
+                .unwrap_or(best.len() - 1);
+            let node = match mine.get(at) {
+                Some(id) => format!("{child}/{id}[{at}]"),
+                None => child.clone(),
+            };
+            return Some(Diagnosis {
+                line: line_of(ev, &node).or_else(|| {
+                    ev.steps
+                        .iter()
+                        .find(|s| s.path.as_deref().is_some_and(|p| p.starts_with(&child)))
+                        .map(|s| s.line)
+                }),
+                node: Some(node),
+                words: format!(
+                    "Missing action: {child} lacks the {} node its sibling steps have, so that step never ran it.",
+                    best[at]
+                ),
+                layer: "action",
+            });
+        }
+    }
+    None
+}
+
 /// Every detector run failed and none of them sits in a search (a retry or
 /// repeat loop, or a sequence with a turn that sweeps the camera).
 fn no_search(tree_xml: &str, ev: &Evidence) -> Option<Diagnosis> {
@@ -753,7 +819,22 @@ fn no_search(tree_xml: &str, ev: &Evidence) -> Option<Diagnosis> {
     let sweeps = nodes.iter().any(|(p, n)| {
         p.starts_with(&format!("{parent}/")) && (n.id.starts_with("Turn") || n.id == "SetYawAngle")
     });
-    if looped && sweeps {
+    // A sweep over waypoints: the detector's step is one of several
+    // alternatives (a Fallback whose children hold detectors).
+    let swept = nodes.iter().any(|(p, n)| {
+        n.id.contains("Fallback")
+            && path.starts_with(&format!("{p}/"))
+            && n.children
+                .iter()
+                .filter(|c| {
+                    let mut l = Vec::new();
+                    leaf_ids(c, &mut l);
+                    l.iter().any(|i| i.contains("Detect"))
+                })
+                .count()
+                >= 2
+    });
+    if (looped && sweeps) || swept {
         return None;
     }
     Some(if !looped {

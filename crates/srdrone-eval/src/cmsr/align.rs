@@ -70,56 +70,73 @@ pub(crate) fn camera_word(c: CameraId) -> &'static str {
 
 /// Shortest unique suffixes (whole segments) of node paths.
 pub(crate) struct NodeRefs {
-    all: Vec<String>,
+    /// How many paths end with each suffix (`X[1]`, `Seq[0]/X[1]`, …) and
+    /// how many end with each bare node ID.
+    suffixes: HashMap<String, usize>,
+    ids: HashMap<String, usize>,
     cache: HashMap<String, String>,
 }
 
 impl NodeRefs {
     pub(crate) fn new(plan_xml: &str, steps: &[SemStep]) -> Self {
         let mut all = crate::paths::node_paths_of_xml(plan_xml);
+        let mut seen: std::collections::HashSet<String> = all.iter().cloned().collect();
         for s in steps {
             if let Some(p) = &s.path {
-                if !all.iter().any(|a| a == p) {
+                if seen.insert(p.clone()) {
                     all.push(p.clone());
                 }
             }
         }
+        let mut suffixes: HashMap<String, usize> = HashMap::new();
+        let mut ids: HashMap<String, usize> = HashMap::new();
+        for p in &all {
+            let mut start = p.len();
+            // Every suffix made of whole segments, the whole path included.
+            loop {
+                let head = &p[..start];
+                let cut = head.rfind('/');
+                let from = cut.map_or(0, |c| c + 1);
+                *suffixes.entry(p[from..].to_string()).or_default() += 1;
+                match cut {
+                    Some(c) => start = c,
+                    None => break,
+                }
+            }
+            let last = p.rsplit('/').next().unwrap_or(p);
+            let id = last.split('[').next().unwrap_or(last);
+            *ids.entry(id.to_string()).or_default() += 1;
+        }
         NodeRefs {
-            all,
+            suffixes,
+            ids,
             cache: HashMap::new(),
         }
     }
 
-    /// The shortest suffix of `path` no other path ends with.
+    /// The node ID when no other node has it, else the shortest suffix of
+    /// `path` no other path ends with.
     pub(crate) fn short(&mut self, path: &str) -> String {
         if let Some(s) = self.cache.get(path) {
             return s.clone();
         }
-        let segs: Vec<&str> = path.split('/').collect();
-        let mut out = path.to_string();
-        // The bare node ID when no other node has it.
-        let last = segs[segs.len() - 1];
+        let last = path.rsplit('/').next().unwrap_or(path);
         let id = last.split('[').next().unwrap_or(last);
-        let same_id = |p: &String| {
-            let l = p.rsplit('/').next().unwrap_or(p);
-            l.split('[').next() == Some(id)
-        };
-        if segs.len() > 1 && self.all.iter().filter(|p| same_id(p)).count() <= 1 {
-            self.cache.insert(path.to_string(), id.to_string());
-            return id.to_string();
-        }
-        for k in 1..segs.len() {
-            let suffix = segs[segs.len() - k..].join("/");
-            let tail = format!("/{suffix}");
-            let clash = self
-                .all
-                .iter()
-                .any(|p| p != path && (p.ends_with(&tail) || *p == suffix));
-            if !clash {
-                out = suffix;
-                break;
+        let out = if path.contains('/') && self.ids.get(id).copied().unwrap_or(0) <= 1 {
+            id.to_string()
+        } else {
+            let mut out = path.to_string();
+            let mut start = path.len();
+            while let Some(c) = path[..start].rfind('/') {
+                let suffix = &path[c + 1..];
+                if self.suffixes.get(suffix).copied().unwrap_or(0) <= 1 {
+                    out = suffix.to_string();
+                    break;
+                }
+                start = c;
             }
-        }
+            out
+        };
         self.cache.insert(path.to_string(), out.clone());
         out
     }
@@ -454,6 +471,31 @@ mod tests {
             "blurred: image blurred (yaw rate 80°/s)"
         );
         assert_eq!(secs(2_500_000), "2.5");
+        let mut r = NodeRefs {
+            suffixes: HashMap::new(),
+            ids: HashMap::new(),
+            cache: HashMap::new(),
+        };
+        let xml = r#"<root BTCPP_format="4"><BehaviorTree ID="MainTree"><Sequence>
+            <TakeOff/><Fallback><ForwardDetectBalloon/><Sequence><TurnLeft/><ForwardDetectBalloon/></Sequence></Fallback>
+            <Sequence><TurnLeft/></Sequence></Sequence></BehaviorTree></root>"#;
+        r = NodeRefs {
+            cache: r.cache,
+            ..NodeRefs::new(xml, &[])
+        };
+        assert_eq!(r.short("MainTree/Sequence[0]/TakeOff[0]"), "TakeOff");
+        assert_eq!(
+            r.short("MainTree/Sequence[0]/Fallback[1]/ForwardDetectBalloon[0]"),
+            "ForwardDetectBalloon[0]"
+        );
+        assert_eq!(
+            r.short("MainTree/Sequence[0]/Fallback[1]/Sequence[1]/TurnLeft[0]"),
+            "Sequence[1]/TurnLeft[0]"
+        );
+        assert_eq!(
+            r.short("MainTree/Sequence[0]/Sequence[2]/TurnLeft[0]"),
+            "Sequence[2]/TurnLeft[0]"
+        );
         assert_eq!(secs(4_000_000), "4");
     }
 }

@@ -377,13 +377,14 @@ fn run_step(
             uncertainty_m: m.uncertainty_m,
         });
     }
+    let bbox = relation::seg_bbox(seg);
     // R_t over the confirmed entries of O: briefed ones, and observed ones
     // seen at least twice (a single sighting may be a false detection).
     let mut relations: Vec<Relation> = memory
         .objects
         .iter()
         .filter(|o| o.origin == Origin::Briefing || o.sightings >= 2)
-        .map(|o| relation::infer(&motion, o, seg, params))
+        .map(|o| relation::infer(&motion, o, seg, bbox, params))
         .collect();
     // A zone entry the drone perceived as an event is told once, by the
     // event; the geometric fact stays in the JSON form.

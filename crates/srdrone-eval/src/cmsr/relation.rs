@@ -100,13 +100,82 @@ fn is_obstacle(o: &MemoryObject) -> bool {
     matches!(o.class.as_str(), "box" | "cylinder" | "balloon" | "frame")
 }
 
-/// InferSpatialRelation(M_t, o) on the segment's samples.
-pub fn infer(motion: &Motion, o: &MemoryObject, seg: &[Sample], params: &CmsrParams) -> Relation {
+/// Horizontal bounding box `[x0, y0, x1, y1]` of the samples.
+pub fn seg_bbox(seg: &[Sample]) -> Option<[f64; 4]> {
+    let first = seg.first()?;
+    let mut b = [first.p.x, first.p.y, first.p.x, first.p.y];
+    for s in seg {
+        b[0] = b[0].min(s.p.x);
+        b[1] = b[1].min(s.p.y);
+        b[2] = b[2].max(s.p.x);
+        b[3] = b[3].max(s.p.y);
+    }
+    Some(b)
+}
+
+/// Horizontal bounding box of an object (a point for waypoints and
+/// observed objects).
+fn object_bbox(o: &MemoryObject) -> [f64; 4] {
+    let c = o.position;
+    let r = match &o.shape {
+        Some(Shape::NoFlyZone { polygon, .. }) => {
+            let mut b = [
+                f64::INFINITY,
+                f64::INFINITY,
+                f64::NEG_INFINITY,
+                f64::NEG_INFINITY,
+            ];
+            for p in polygon {
+                b[0] = b[0].min(p[0]);
+                b[1] = b[1].min(p[1]);
+                b[2] = b[2].max(p[0]);
+                b[3] = b[3].max(p[1]);
+            }
+            return b;
+        }
+        Some(Shape::Box { size, .. }) => 0.5 * size.x.hypot(size.y),
+        Some(Shape::Cylinder { radius, .. }) | Some(Shape::Balloon { radius, .. }) => *radius,
+        Some(Shape::Frame { opening, bar, .. }) => opening / 2.0 + bar,
+        Some(Shape::LandingMark { size, .. }) => size * std::f64::consts::FRAC_1_SQRT_2,
+        Some(_) => 2.0,
+        None => 0.0,
+    };
+    [c.x - r, c.y - r, c.x + r, c.y + r]
+}
+
+/// A lower bound of the horizontal gap between two boxes.
+fn bbox_gap(a: [f64; 4], b: [f64; 4]) -> f64 {
+    let dx = (b[0] - a[2]).max(a[0] - b[2]).max(0.0);
+    let dy = (b[1] - a[3]).max(a[1] - b[3]).max(0.0);
+    dx.hypot(dy)
+}
+
+/// Objects farther than this beyond `proximity_m` from a segment's
+/// bounding box are not scanned sample by sample: nothing about them can be
+/// salient, and their minimum distance is taken at the segment's ends, m.
+pub const FAR_MARGIN_M: f64 = 1.0;
+
+/// InferSpatialRelation(M_t, o) on the segment's samples (`bbox`: the
+/// segment's [`seg_bbox`], to skip far objects).
+pub fn infer(
+    motion: &Motion,
+    o: &MemoryObject,
+    seg: &[Sample],
+    bbox: Option<[f64; 4]>,
+    params: &CmsrParams,
+) -> Relation {
     let first = seg.first().map(|s| s.p).unwrap_or(motion.from);
     let last = seg.last().map(|s| s.p).unwrap_or(motion.to);
     let d0 = distance(first, o);
     let d1 = distance(last, o);
     let (mut dmin, mut tmin) = (d0.min(d1), motion.t_end_us);
+    // Far from the whole segment: no sample can be close, inside, over
+    // or around it.
+    let far = bbox.is_some_and(|b| {
+        bbox_gap(b, object_bbox(o))
+            > params.proximity_m + FAR_MARGIN_M.max(3.0 - params.proximity_m)
+    });
+    let seg = if far { &seg[..0] } else { seg };
     let mut over_min: Option<f64> = None;
     let mut inside_us = 0u64;
     let mut sweep = 0.0f64;
