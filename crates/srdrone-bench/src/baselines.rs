@@ -49,7 +49,7 @@ fn plan_request(task: &BenchTask, experiences: Vec<RetrievedExperience>) -> Plan
 }
 
 /// The typed initial plan (offline adaptation): one plan request, checked.
-fn typed_plan(
+pub(crate) fn typed_plan(
     result: &mut EpisodeResult,
     task: &BenchTask,
     env: &EpisodeEnv<'_>,

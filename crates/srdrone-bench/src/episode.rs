@@ -305,6 +305,20 @@ pub fn run_episode(
         program: String::new(),
         segments: Vec::new(),
     };
+    let own_prompts = info.kind != srdrone_reason::ReasonerKind::Offline;
+    if method == Method::Reflect && own_prompts {
+        // REFLECT's own prompts: first plan from SRDrone's planner request.
+        let mut calls = Vec::new();
+        let xml = crate::baselines::typed_plan(&mut result, task, env, vec![], 2, &mut calls);
+        match xml {
+            Some(xml) => {
+                crate::reflect::reflect_episode(&mut result, task, seed, env, &oracle, xml, calls)?
+            }
+            None => result.usage = UsageTotals::of(calls.iter()),
+        }
+        result.wall_ms = t0.elapsed().as_secs_f64() * 1e3;
+        return Ok(result);
+    }
     match method.driver() {
         Driver::Loop {
             evaluator,

@@ -35,6 +35,7 @@ pub mod flat;
 pub mod method;
 pub mod metrics;
 pub mod paper;
+pub mod reflect;
 pub mod report;
 pub mod runner;
 pub mod train;

@@ -15,32 +15,68 @@
 //! * `srdrone-final-state`: the same with the final-state evaluator.
 //! * `srdrone-no-hier`: `hierarchical = false` (the paper's "w/o hierarchical
 //!   modification": modify from the evaluator's explanation only).
-//! * `chatfly`: static planning, **one attempt**, no experience, no
-//!   feedback. *Departure*: the MiniSpec program representation and its
-//!   interpreter are not implemented yet; the plan is the reasoner's
-//!   behaviour tree. With the offline reasoner this is labelled
-//!   "offline adaptation" (the offline planner's tree, flown once).
-//! * `llm-planner-hlp`: static planning, one attempt, with kNN in-context
-//!   examples from the training pool (the frozen experience base, built on
-//!   training tasks only, as retrieved experiences). *Departure*: the flat
-//!   subgoal list is the reasoner's tree (no separate low-level controller).
-//! * `llm-planner`: HLP + re-planning on **explicit** failure signals only
-//!   (a node returned FAILURE, was halted, the tree failed, the drone
-//!   crashed or the time limit passed). It never judges a flight that ended
-//!   without such a signal, so plan-level failures go unnoticed (as in the
-//!   original). *Departure*: re-planning edits the whole tree from the
-//!   failure message (a modification without hierarchical analysis) and the
-//!   new tree is flown from the start, not from the current state.
-//! * `reflect`: REFLECT's failure explanation from key frames and a
-//!   correction plan, through the same planner as SRDrone (as the paper
-//!   does). *Departure*: the key-frame summary is the final-state evaluator's
-//!   evidence (last state and last observation) and the correction is a
-//!   modification from the explanation only (no hierarchical analysis, no
-//!   experience).
+//! * `chatfly` ([`crate::chatfly`]): TypeFly-style static planning in
+//!   **MiniSpec** — one call with the ChatFly prompt (its grammar, the skill
+//!   catalogue with TypeFly abbreviations made from the profile's manifest,
+//!   drone guides and examples), one attempt, no feedback. The program is
+//!   parsed strictly, checked against the catalogue (an error = invalid
+//!   plan) and run by a native interpreter in which every skill call is one
+//!   node of the shared library on the same vehicle
+//!   ([`srdrone_drone::SkillSession`]), recorded in the same flight log.
+//!   *Departures*: the scene description is the briefing text (the drone is
+//!   landed at planning time; TypeFly sends the live detector list);
+//!   TypeFly's `query`/`picture`/`delay`/box accessors have no counterpart
+//!   in the shared node set. *Offline adaptation*: the offline planner's
+//!   tree translated into MiniSpec ([`crate::chatfly::translate`]) and run
+//!   through the same parser and interpreter.
+//! * `llm-planner-hlp` ([`crate::baselines::planner_episode`]): static, one
+//!   attempt. With `complete`: LLM-Planner's prompt — allowed actions and
+//!   objects, **k = 9 kNN examples** (TF-IDF cosine over instructions, the
+//!   stand-in for MiniLM) from the training pool's gold flat plans
+//!   (`data/bench/train_pool.jsonl`: the subgoals each training task's gold
+//!   plan completed), `Task description` / `Completed plans` (empty) /
+//!   `Next Plans:`; the comma-separated subgoals are matched to node names
+//!   (edit-distance similarity ≥ 0.6, unmatched ones dropped) and compiled
+//!   to one `Sequence`. *Departures*: each block also carries the briefing
+//!   as `Scene:` (§2 rule 4); no separate low-level controller (each
+//!   subgoal is one node). *Offline adaptation*: one typed plan request with
+//!   the frozen base's experiences as the examples.
+//! * `llm-planner`: HLP + **in-episode re-planning** on explicit failure
+//!   signals — the plan's tree did not return SUCCESS (its failed or halted
+//!   node), the drone crashed or the time limit passed; at most 5 re-plans.
+//!   It never judges a flight that ended without such a signal, so
+//!   plan-level failures go unnoticed (as in the original). The re-plan
+//!   starts **from the current state**: its prompt adds the completed
+//!   subgoals (successful actions so far), the objects seen so far
+//!   (`Visible objects are …`) and the current pose, and the new plan is
+//!   flown **continuing the same flight** on the same vehicle (no reset; the
+//!   oracle judges the whole continued flight). *Departures*: no per-subgoal
+//!   retry; "too many steps" is the session's time limit. *Offline
+//!   adaptation*: the re-plan is a typed modification of the current tree
+//!   from the failure signal, the pose and the completed subgoals; the
+//!   corrected (whole) tree is flown continuing the same flight — its
+//!   `TakeOff` flies back to the takeoff point when the drone is airborne.
+//! * `reflect` ([`crate::reflect`]): with `complete`, REFLECT's own
+//!   prompts — L1 key-frame captions (one per action completion: time,
+//!   action, drone state, detections, events), L2 subgoal checks by a
+//!   Yes/No verifier over a fixed whitelist of mission-level nodes,
+//!   execution analysis at the first failed subgoal, else a success check
+//!   and planning analysis, then a correction plan of numbered action
+//!   tuples (frequency/presence penalties 0.5/0.3, kept where the backend
+//!   supports them) translated to the shared nodes and compiled to a
+//!   `Sequence`. The first plan is SRDrone's planner request. *Departure*:
+//!   "REFLECT-iter" (`baselines.md` §6.5) — the correction (a full mission
+//!   plan) is flown as the next attempt from a reset world, up to the
+//!   shared budget, each iteration seeing only the latest failure; the
+//!   original corrects once from the final state. *Offline adaptation*:
+//!   the refinement loop with the final-state evaluator's evidence as the
+//!   key-frame summary and a modification from the explanation only (no
+//!   hierarchical analysis, no experience).
 //!
 //! With the offline reasoner (which answers no free-form `complete`
 //! requests) every baseline above runs as its typed-request counterpart and
-//! reports label it "offline adaptation".
+//! reports label it "offline adaptation". A baseline decides by calling
+//! `complete` once: `Unsupported` selects the adaptation.
 
 use serde::{Deserialize, Serialize};
 use srdrone_reason::EvaluatorKind;

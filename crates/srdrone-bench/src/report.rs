@@ -8,7 +8,7 @@ use std::path::{Path, PathBuf};
 use serde::{Deserialize, Serialize};
 use srdrone_reason::{EvaluatorKind, Reasoner};
 
-use crate::episode::{refly, BenchTask, EpisodeResult};
+use crate::episode::{fly_plan, refly, BenchTask, EpisodeResult};
 use crate::error::BenchError;
 use crate::method::Method;
 use crate::metrics::{summarise, MethodSummary};
@@ -66,21 +66,61 @@ pub struct FailsetRow {
     pub loc: f64,
     /// False alarms, %.
     pub false_alarm: f64,
-    /// Labelled flights.
+    /// Labelled flights scored.
     pub flights: usize,
+    /// Labels in the set.
+    #[serde(default)]
+    pub labels: usize,
+    /// Flights flown again from their seeds (logs not on disk).
+    #[serde(default)]
+    pub regenerated: usize,
+    /// Re-flown flights whose oracle verdict no longer matches the label
+    /// (left out).
+    #[serde(default)]
+    pub mismatched: usize,
 }
 
-/// Scores the three evaluators on the labelled failure set in `dir`
-/// (`srdrone-eval`'s failset layout) with `reasoner`; `None` when the
-/// directory has no labels.
+/// Scores the three evaluators on the labelled plan-level failure set in
+/// `dir` (`srdrone-eval`'s layout, `data/failset/`) with `reasoner`, using
+/// `srdrone_eval::failset::metrics` (Det, Loc, Exp, false alarms). A
+/// label's flight log is read from `dir/logs/` when present, else flown
+/// again from its seed and plan on the benchmark's executor (`tasks` must
+/// hold the label's task; the logs are not committed) — read-only: nothing
+/// is written to `dir`. A re-flown flight whose oracle verdict differs from
+/// its label is left out and counted in `FailsetRow::mismatched`. `None`
+/// when the directory has no labels.
 pub fn failset_table(
     dir: &Path,
     reasoner: &dyn Reasoner,
+    tasks: &[BenchTask],
 ) -> Result<Option<Vec<FailsetRow>>, BenchError> {
     let labels = match srdrone_eval::failset::read_labels(dir) {
         Ok(l) if !l.is_empty() => l,
         _ => return Ok(None),
     };
+    // The flights, once for the three evaluators.
+    let mut flights = Vec::new();
+    let mut mismatched = 0;
+    let mut regenerated = 0;
+    for l in &labels {
+        if let Ok(log) = srdrone_eval::failset::read_log(dir, l) {
+            flights.push((l, log));
+            continue;
+        }
+        let Some(t) = tasks.iter().find(|t| t.task.id == l.task) else {
+            continue;
+        };
+        let Ok(log) = fly_plan(t, l.seed, &l.plan_xml) else {
+            continue;
+        };
+        let v = srdrone_eval::oracle::check(&t.task, &log);
+        if v.success == l.failed_by_oracle {
+            mismatched += 1;
+            continue;
+        }
+        regenerated += 1;
+        flights.push((l, log));
+    }
     let mut rows = Vec::new();
     for kind in [
         EvaluatorKind::RawStream,
@@ -90,11 +130,8 @@ pub fn failset_table(
         let ev = srdrone_eval::evaluator::evaluator(kind);
         let mut c = srdrone_eval::failset::metrics::Counts::default();
         let mut n = 0;
-        for l in &labels {
-            let Ok(log) = srdrone_eval::failset::read_log(dir, l) else {
-                continue;
-            };
-            let Ok(e) = ev.evaluate(&log, reasoner) else {
+        for (l, log) in &flights {
+            let Ok(e) = ev.evaluate(log, reasoner) else {
                 continue;
             };
             c.add(srdrone_eval::failset::metrics::score(l, &e.verdict));
@@ -107,6 +144,9 @@ pub fn failset_table(
             loc: c.loc() * 100.0,
             false_alarm: c.false_alarm() * 100.0,
             flights: n,
+            labels: labels.len(),
+            regenerated,
+            mismatched,
         });
     }
     Ok(Some(rows))
@@ -429,12 +469,24 @@ pub fn write_report(
                 format!("{l:.2}"),
                 "–".into(),
                 "176".into(),
-                "paper".into(),
+                "the paper's (its Table, GPT-class model)".into(),
             ]
         })
         .collect();
     match failset {
         Some(fs) => {
+            if let Some(r) = fs.first() {
+                blocks.push(Block::P(format!(
+                    "Ours: the plan-level failure set `data/failset/` ({} labelled flights; {} flown \
+                     again from their seeds for this report, {} left out because the re-flown \
+                     verdict no longer matches the label), scored with \
+                     `srdrone_eval::failset::metrics` — Det = failures judged failed, Loc = \
+                     failures whose verdict names the first wrong node, Exp = detected failures \
+                     whose explanation names the cause; judged by {}. The paper's rows are the \
+                     paper's numbers, not reproduced here.",
+                    r.labels, r.regenerated, r.mismatched, meta.model
+                )));
+            }
             for r in fs {
                 rows.push(vec![
                     r.evaluator.clone(),
