@@ -638,14 +638,19 @@ pub fn judge(
     }
     // Collisions, geofence breaches and no-fly-zone entries name their own
     // step and cause.
-    if matches!(
+    let safety = matches!(
         j.cause.as_deref(),
         Some("collision" | "frame_collision" | "geofence" | "nfz_entry")
-    ) {
-        return j;
-    }
+    );
     let k = SceneKnowledge::from_briefing_text(briefing);
-    match diagnose(instruction, &k, tree_xml, ev) {
+    let d = if safety {
+        // Only a landing that came before the rest of its sequence is
+        // blamed over the event's own step.
+        land_too_early(tree_xml, ev)
+    } else {
+        diagnose(instruction, &k, tree_xml, ev)
+    };
+    match d {
         Some(d) => Judgment {
             explanation: format!("{} {}", d.words, j.explanation),
             failing_node: d.node.or(j.failing_node),
@@ -687,7 +692,8 @@ pub fn diagnose(
     tree_xml: &str,
     ev: &Evidence,
 ) -> Option<Diagnosis> {
-    fast_turn_before_detect(ev)
+    land_too_early(tree_xml, ev)
+        .or_else(|| fast_turn_before_detect(ev))
         .or_else(|| control_flow(tree_xml, ev))
         .or_else(|| odd_sibling(tree_xml, ev))
         .or_else(|| no_search(tree_xml, ev))
@@ -695,6 +701,53 @@ pub fn diagnose(
             let intent = parse_instruction(instruction).ok()?;
             motion_legs(&intent, k, ev)
         })
+}
+
+/// A Land that ran while motion nodes after it in the same sequence never
+/// ran: the landing came too early (the order of the two is wrong).
+fn land_too_early(tree_xml: &str, ev: &Evidence) -> Option<Diagnosis> {
+    let doc = srdrone_bt::parse::parse_str(tree_xml).ok()?;
+    let nodes = srdrone_bt::edit::node_paths_with_nodes(&doc);
+    let land = ev.steps.iter().find(|s| {
+        s.node_id
+            .as_deref()
+            .is_some_and(|i| i == "Land" || i == "HLand")
+    })?;
+    let path = land.path.as_deref()?;
+    let (parent, _) = path.rsplit_once('/')?;
+    let idx = crate::knowledge::numbers(path.rsplit('/').next()?)
+        .first()
+        .map(|(_, v)| *v as usize)?;
+    let later: Vec<String> = nodes
+        .iter()
+        .filter_map(|(p, n)| {
+            let (pp, last) = p.rsplit_once('/')?;
+            let i = crate::knowledge::numbers(last)
+                .first()
+                .map(|(_, v)| *v as usize)?;
+            (pp == parent
+                && i > idx
+                && (n.id.starts_with("Move") || n.id == "FlyToCoordinates")
+                && !ev
+                    .steps
+                    .iter()
+                    .any(|s| s.path.as_deref() == Some(p.as_str())))
+            .then(|| n.id.clone())
+        })
+        .collect();
+    if later.is_empty() {
+        return None;
+    }
+    Some(Diagnosis {
+        node: Some(path.to_string()),
+        words: format!(
+            "Wrong order: {} ran too early, before {} that should come before it and never ran.",
+            land.node_id.as_deref().unwrap_or("Land"),
+            later.join(", ")
+        ),
+        layer: "logic",
+        line: Some(land.line).filter(|l| *l > 0),
+    })
 }
 
 /// The turn angle a T_sem line reports ("turned left 90°"), degrees.
