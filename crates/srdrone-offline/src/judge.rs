@@ -268,7 +268,14 @@ impl Evidence {
             };
             st.path = raw
                 .split(|c: char| c.is_whitespace() || c == '(' || c == ')' || c == ',')
-                .find(|w| w.starts_with("MainTree/") || (w.contains('/') && w.contains('[')))
+                // A full path (`MainTree/…`, `OtherTree/…`); T_sem's short
+                // suffixes (`Sequence[1]/TurnLeft[0]`) are not paths.
+                .find(|w| {
+                    w.starts_with("MainTree/")
+                        || (w.contains('/')
+                            && w.contains('[')
+                            && !w.split('/').next().unwrap_or("").contains('['))
+                })
                 .map(|w| w.trim_end_matches([':', '.', ';']).to_string());
             st.node_id = node_id_in(raw);
             st.pos = last_nwu(&l).or_else(|| table_pos(&l));
@@ -493,17 +500,28 @@ fn parse_nwu_at(s: &str, i: usize) -> Option<Vec3> {
     (nums.len() >= 3).then(|| Vec3::new(nums[0], nums[1], nums[2]))
 }
 
+/// The first `NWU(x, y, z)`, else the first `at (x, y, z)` (T_sem writes
+/// positions without the prefix).
 fn first_nwu(s: &str) -> Option<Vec3> {
-    s.find("nwu(").and_then(|i| parse_nwu_at(s, i))
+    s.find("nwu(")
+        .and_then(|i| parse_nwu_at(s, i))
+        .or_else(|| s.find("at (").and_then(|i| parse_nwu_at(s, i)))
 }
 
-/// The last `NWU(x, y, z)` of a line (where the step ended).
+/// Where the step of a line ended: the last `NWU(x, y, z)`, preferring
+/// `to NWU(…)`; in T_sem's compact form, `to (x, y, z)` of the motion, or
+/// `landed at (x, y, z)`.
 fn last_nwu(s: &str) -> Option<Vec3> {
     // "to NWU(...)" is the end position; otherwise the last one.
     if let Some(i) = s.rfind("to nwu(") {
         return parse_nwu_at(s, i);
     }
-    s.rfind("nwu(").and_then(|i| parse_nwu_at(s, i))
+    if let Some(p) = s.rfind("nwu(").and_then(|i| parse_nwu_at(s, i)) {
+        return Some(p);
+    }
+    ["to (", "landed at (", " m at ("]
+        .iter()
+        .find_map(|k| s.find(k).and_then(|i| parse_nwu_at(s, i)))
 }
 
 /// A table row: `… x y z yaw …` — the first 3 of at least 4 numbers after
@@ -2100,6 +2118,21 @@ mod tests {
             "{}",
             fin.explanation
         );
+    }
+
+    #[test]
+    fn compact_t_sem_text_positions_and_short_node_names() {
+        let t = "2. During [2.5, 5.9 s]: Sequence[1]/MoveForward[0]: the drone moved forward 1.93 m to (1.92, -0.03, 1.2); COLLIDED with box-1 at (2.1, 0, 1.2) at 5.9 s (0.8 m/s).\n\
+                 3. During [5.9, 6 s]: ForwardDetectFrame: the drone detected new frame#1 at (2.05, 0.02, 1.18).\n\
+                 4. During [6, 8 s]: Land: the drone landed at (2, 0.1, 0).\n";
+        let e = Evidence::from_text(t);
+        assert_eq!(e.steps[0].path, None, "a suffix is not a path");
+        assert_eq!(e.steps[0].pos, Some(Vec3::new(1.92, -0.03, 1.2)));
+        assert_eq!(
+            e.steps[1].detections,
+            vec![("frame".to_string(), Some(Vec3::new(2.05, 0.02, 1.18)))]
+        );
+        assert_eq!(e.steps[2].pos, Some(Vec3::new(2.0, 0.1, 0.0)));
     }
 
     #[test]
