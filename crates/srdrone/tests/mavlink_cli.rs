@@ -120,3 +120,74 @@ fn pymavlink_flies_sim_serve() {
         "{text}"
     );
 }
+
+/// `srdrone exec --vehicle mavlink:URL` against `srdrone sim serve` gets the
+/// direct simulator run's verdict. The flight starts right after the server,
+/// before a setpoint stream could be fresh: `TakeOff` retries OFFBOARD.
+#[test]
+fn exec_over_mavlink_matches_the_direct_verdict() {
+    let task = repo_root().join("tasks/t01-forward-then-left.toml");
+    let plan = repo_root().join("tasks/plans/t01-correct.xml");
+    let exec = |vehicle: Option<String>| {
+        let mut c = Command::new(bin());
+        c.arg("exec")
+            .arg("--task")
+            .arg(&task)
+            .arg(&plan)
+            .args(["--seed", "1", "--json"]);
+        if let Some(v) = vehicle {
+            c.arg("--vehicle").arg(v);
+        }
+        let out = c.output().unwrap();
+        let v: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap_or_else(|e| {
+            panic!(
+                "{e}: {}\n{}",
+                String::from_utf8_lossy(&out.stdout),
+                String::from_utf8_lossy(&out.stderr)
+            )
+        });
+        (out.status.code(), v)
+    };
+    let (direct_code, direct) = exec(None);
+    let port = UdpSocket::bind("127.0.0.1:0")
+        .unwrap()
+        .local_addr()
+        .unwrap()
+        .port();
+    let mut server = Command::new(bin())
+        .args([
+            "sim",
+            "serve",
+            "--mavlink",
+            &format!("udpin:127.0.0.1:{port}"),
+        ])
+        .arg("--task")
+        .arg(&task)
+        .args(["--seed", "1", "--duration", "90", "--quiet"])
+        .stdout(Stdio::null())
+        .stderr(Stdio::null())
+        .spawn()
+        .unwrap();
+    std::thread::sleep(Duration::from_millis(300));
+    let (mav_code, mav) = exec(Some(format!("mavlink:udpout:127.0.0.1:{port}")));
+    let _ = server.kill();
+    let _ = server.wait();
+    let criteria = |v: &serde_json::Value| -> Vec<(String, bool)> {
+        v["verdict"]["criteria"]
+            .as_array()
+            .unwrap_or(&Vec::new())
+            .iter()
+            .map(|c| {
+                (
+                    c["kind"].as_str().unwrap_or("?").to_string(),
+                    c["passed"].as_bool().unwrap_or(false),
+                )
+            })
+            .collect()
+    };
+    assert_eq!(direct["success"], true, "{direct}");
+    assert_eq!(mav["success"], direct["success"], "mavlink: {mav}");
+    assert_eq!(criteria(&mav), criteria(&direct), "mavlink: {mav}");
+    assert_eq!(mav_code, direct_code);
+    assert_eq!(mav["actions"][0]["node_id"], "TakeOff", "{mav}");
+}
