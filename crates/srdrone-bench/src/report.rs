@@ -139,10 +139,11 @@ pub fn failset_table(
         }
         rows.push(FailsetRow {
             evaluator: kind.as_str().to_string(),
-            det: c.det() * 100.0,
-            exp: c.exp() * 100.0,
-            loc: c.loc() * 100.0,
-            false_alarm: c.false_alarm() * 100.0,
+            // `Counts` already gives percentages.
+            det: c.det(),
+            exp: c.exp(),
+            loc: c.loc(),
+            false_alarm: c.false_alarm(),
             flights: n,
             labels: labels.len(),
             regenerated,

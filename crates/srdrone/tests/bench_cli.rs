@@ -90,17 +90,27 @@ fn offline_run_writes_results_and_report_and_resumes() {
         "{}",
         String::from_utf8_lossy(&out.stderr)
     );
+    // No progress bars with --json (and stderr is not a terminal here).
+    assert!(
+        !String::from_utf8_lossy(&out.stderr).contains("all episodes"),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
     let v = json_of(&out);
     assert_eq!(v["success"], true);
+    assert_eq!(v["reasoner_failed"], 0);
     assert_eq!(v["ran"], 12);
     assert_eq!(v["resumed"], 0);
     let store = std::fs::read_to_string(dir.path().join("out/results.jsonl")).unwrap();
     assert_eq!(store.lines().count(), 12);
-    // Static ChatFly flies exactly once per episode.
+    // Static ChatFly flies exactly once per episode, a MiniSpec program
+    // (the offline planner's tree translated).
     for line in store.lines() {
         let r: serde_json::Value = serde_json::from_str(line).unwrap();
         if r["method"] == "chatfly" {
             assert_eq!(r["flights"].as_array().unwrap().len(), 1, "{line}");
+            let p = r["program"].as_str().unwrap();
+            assert!(p.contains("=to(") && p.contains("->_"), "{p}");
         }
     }
     let md = std::fs::read_to_string(dir.path().join("out/report.md")).unwrap();

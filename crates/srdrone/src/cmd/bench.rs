@@ -1,7 +1,7 @@
 //! `srdrone bench`: the paper's benchmark — SRDrone, its ablations and the
 //! baselines on the test tasks, with a resumable results store and a report.
 
-use std::io::Write;
+use std::io::IsTerminal;
 use std::path::{Path, PathBuf};
 use std::process::ExitCode;
 
@@ -47,9 +47,13 @@ pub struct Args {
     /// Frozen experience base export (JSON lines); `none` for an empty base.
     #[arg(long, default_value = "data/bench/experience.jsonl")]
     experience: String,
-    /// Labelled failure set for the Det/Loc/Exp table.
+    /// Labelled failure set for the Det/Loc/Exp table (flights missing under
+    /// its logs/ are flown again from their seeds); `none` to skip.
     #[arg(long, default_value = "data/failset")]
     failset: PathBuf,
+    /// Training pool with gold flat plans (LLM-Planner's kNN examples).
+    #[arg(long, default_value = "data/bench/train_pool.jsonl")]
+    pool: PathBuf,
     /// Episode worker threads (default: available cores).
     #[arg(long)]
     jobs: Option<usize>,
@@ -59,7 +63,8 @@ pub struct Args {
     /// Skip the per-task flight-path pictures.
     #[arg(long)]
     no_paths: bool,
-    /// No progress lines on stderr.
+    /// No progress bars on stderr (they are also off with --json or when
+    /// stderr is not a terminal).
     #[arg(long, short)]
     quiet: bool,
     /// Instead of the suite: build the frozen experience base by
@@ -162,7 +167,12 @@ pub fn run(args: Args) -> anyhow::Result<ExitCode> {
             Err(e) => return Ok(bad(format!("--experience {p}: {e}"), json_out)),
         },
     };
+    let pool = match srdrone_bench::read_pool(&args.pool) {
+        Ok(p) => p,
+        Err(e) => return Ok(bad(format!("--pool: {e}"), json_out)),
+    };
     let mut suite = SuiteSpec {
+        pool,
         methods: methods.clone(),
         trials: args.trials,
         seed0: args.seed,
@@ -173,23 +183,11 @@ pub fn run(args: Args) -> anyhow::Result<ExitCode> {
     if let Some(j) = args.jobs {
         suite.jobs = j.max(1);
     }
-    let quiet = args.quiet || json_out;
-    let progress = move |done: usize, total: usize, r: &srdrone_bench::EpisodeResult| {
-        if !quiet {
-            let mut e = std::io::stderr().lock();
-            let _ = writeln!(
-                e,
-                "[{done:>4}/{total}] {:<20} {} seed {:<3} {} ({} flights)",
-                r.method.name(),
-                r.task,
-                r.seed,
-                if r.first_success().is_some() {
-                    "ok  "
-                } else {
-                    "fail"
-                },
-                r.flights.len()
-            );
+    let show = !(args.quiet || json_out) && std::io::stderr().is_terminal();
+    let bars = show.then(|| Bars::new(&suite, &tasks, &args.out));
+    let progress = |done: usize, total: usize, r: &srdrone_bench::EpisodeResult| {
+        if let Some(b) = &bars {
+            b.step(done, total, r);
         }
     };
     let outcome = match run_suite(
@@ -203,6 +201,9 @@ pub fn run(args: Args) -> anyhow::Result<ExitCode> {
         Ok(o) => o,
         Err(e) => return Ok(bad(e.to_string(), json_out)),
     };
+    if let Some(b) = &bars {
+        b.finish();
+    }
     let meta = ReportMeta {
         model: info.label.clone(),
         offline,
@@ -217,7 +218,13 @@ pub fn run(args: Args) -> anyhow::Result<ExitCode> {
         wall_s: outcome.wall_s,
         jobs: suite.jobs,
     };
-    let failset = failset_table(Path::new(&args.failset), reasoner.as_ref()).unwrap_or(None);
+    let failset = if args.failset.as_os_str() == "none" {
+        None
+    } else {
+        // Every test task (labels may name tasks outside --tasks).
+        let all = load_tasks(&args.tasks_dir, None, profiles).unwrap_or_default();
+        failset_table(Path::new(&args.failset), reasoner.as_ref(), &all).unwrap_or(None)
+    };
     let files = match write_report(
         &args.out,
         &outcome.results,
@@ -230,7 +237,7 @@ pub fn run(args: Args) -> anyhow::Result<ExitCode> {
         Err(e) => return Ok(bad(e.to_string(), json_out)),
     };
     let sums = srdrone_bench::report::summaries(&outcome.results, &meta);
-    let complete = outcome.errors.is_empty();
+    let complete = outcome.errors.is_empty() && outcome.reasoner_failed == 0;
     if json_out {
         println!(
             "{}",
@@ -241,6 +248,8 @@ pub fn run(args: Args) -> anyhow::Result<ExitCode> {
                 "ran": outcome.ran,
                 "resumed": outcome.resumed,
                 "errors": outcome.errors,
+                "reasoner_failed": outcome.reasoner_failed,
+                "failset": failset,
                 "wall_s": outcome.wall_s,
                 "methods": sums,
                 "report": files,
@@ -274,6 +283,13 @@ pub fn run(args: Args) -> anyhow::Result<ExitCode> {
         }
         for e in &outcome.errors {
             eprintln!("episode error: {e}");
+        }
+        if outcome.reasoner_failed > 0 {
+            eprintln!(
+                "{} episodes ended because the reasoner failed; they are kept in the store and \
+                 run again by the next invocation with the same --out",
+                outcome.reasoner_failed
+            );
         }
         println!("report: {}", files.markdown.display());
     }
@@ -327,4 +343,79 @@ fn build(
         );
     }
     Ok(ExitCode::SUCCESS)
+}
+
+/// Progress bars on stderr: one per method and one for the whole run.
+struct Bars {
+    multi: indicatif::MultiProgress,
+    total: indicatif::ProgressBar,
+    per_method: Vec<(Method, indicatif::ProgressBar)>,
+}
+
+impl Bars {
+    fn new(suite: &SuiteSpec, tasks: &[srdrone_bench::BenchTask], out: &Path) -> Bars {
+        let style = indicatif::ProgressStyle::with_template(
+            "{prefix:>42} [{bar:30}] {pos:>4}/{len:4} {msg}",
+        )
+        .unwrap_or_else(|_| indicatif::ProgressStyle::default_bar())
+        .progress_chars("=> ");
+        let multi =
+            indicatif::MultiProgress::with_draw_target(indicatif::ProgressDrawTarget::stderr());
+        // Episodes already in the store (resumed) start the bars.
+        let stored =
+            srdrone_bench::read_store(&out.join(srdrone_bench::RESULTS_FILE)).unwrap_or_default();
+        let seeds = suite.seed0..suite.seed0 + suite.trials as u64;
+        let per_task = tasks.len() as u64 * suite.trials as u64;
+        let mut per_method = Vec::new();
+        let mut done_all = 0;
+        for &m in &suite.methods {
+            let done = stored
+                .iter()
+                .filter(|r| r.method == m && r.stop != srdrone_bench::REASONER_ERROR)
+                .filter(|r| seeds.contains(&r.seed) && tasks.iter().any(|t| t.task.id == r.task))
+                .count() as u64;
+            done_all += done;
+            let b = multi.add(indicatif::ProgressBar::new(per_task));
+            b.set_style(style.clone());
+            b.set_prefix(m.title());
+            b.set_position(done.min(per_task));
+            per_method.push((m, b));
+        }
+        let total = multi.add(indicatif::ProgressBar::new(
+            per_task * suite.methods.len() as u64,
+        ));
+        total.set_style(style);
+        total.set_prefix("all episodes");
+        total.set_position(done_all);
+        Bars {
+            multi,
+            total,
+            per_method,
+        }
+    }
+
+    fn step(&self, _done: usize, _total: usize, r: &srdrone_bench::EpisodeResult) {
+        if let Some((_, b)) = self.per_method.iter().find(|(m, _)| *m == r.method) {
+            b.inc(1);
+            b.set_message(format!(
+                "{} s{} {}",
+                r.task,
+                r.seed,
+                if r.first_success().is_some() {
+                    "ok"
+                } else {
+                    "fail"
+                }
+            ));
+        }
+        self.total.inc(1);
+    }
+
+    fn finish(&self) {
+        for (_, b) in &self.per_method {
+            b.finish();
+        }
+        self.total.finish();
+        let _ = self.multi.clear();
+    }
 }
