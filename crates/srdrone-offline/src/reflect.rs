@@ -23,6 +23,13 @@
 //! | `landing_off` | action | re-detect the mark from above and re-centre before landing |
 //! | `no_landing` | logic | append `Land` |
 //! | other failed node | action | retry it |
+//!
+//! Before these rules, the plan-level checks of `route.rs` run: logic flaws
+//! the evidence confirms (a `Fallback` that stops after an action that
+//! always succeeds, a detect-or-turn `Sequence`, search alternatives run as
+//! a `Sequence`, a search without its detector, an unasked turn right
+//! before a detector) and, for path missions, the route flown against the
+//! mission's waypoints (wrong direction, distance, order, missing legs).
 
 use srdrone_bt::document::{Document, XmlNode};
 use srdrone_bt::edit::{node_paths_with_nodes, EditOp, NodePath};
@@ -197,7 +204,15 @@ pub fn analyze(
     // Plan-level checks first: logic flaws the evidence confirms, then the
     // route of a path mission against its waypoints.
     let planned = route::planned_tree(instruction, briefing);
-    let logic = route::logic_flaws(&doc, &ev, planned.as_ref());
+    let mission_turns = intent.as_ref().is_none_or(|i| {
+        i.steps.iter().any(|s| {
+            matches!(
+                s,
+                Step::Turn { .. } | Step::Shape { .. } | Step::Search { .. }
+            )
+        })
+    });
+    let logic = route::logic_flaws(&doc, &ev, planned.as_ref(), mission_turns);
     if !logic.is_empty() {
         return Ok(logic);
     }
@@ -409,6 +424,31 @@ pub fn analyze(
                     })
                     .collect();
                 let mut polys = polys;
+                // The leg ends inside the obstacle: the waypoint itself is
+                // unreachable, drop it (the next leg is checked next flight).
+                if let (Some(t), Some(p)) = (target, path.clone()) {
+                    let inside = polys.iter().any(|q| {
+                        crate::geometry::inside_convex(&crate::geometry::grow(q, 0.45), [t.x, t.y])
+                    });
+                    let siblings = p
+                        .rsplit_once('/')
+                        .and_then(|(pp, _)| paths.iter().find(|(q, _)| q == pp))
+                        .map(|(_, n)| n.children.len())
+                        .unwrap_or(0);
+                    if inside && siblings > 2 {
+                        return Ok(vec![route::finding(
+                            "collision",
+                            "action",
+                            Some(p.clone()),
+                            format!(
+                                "{p} aims at ({}, {}), inside the obstacle it collided with: the waypoint cannot be reached; remove it",
+                                f(t.x),
+                                f(t.y)
+                            ),
+                            &[EditOp::RemoveNode { path: p }],
+                        )]);
+                    }
+                }
                 // Obstacles nobody briefed: the contact points of the flight
                 // stand for them (a disc just beyond each contact).
                 if let Some(t) = target {

@@ -238,7 +238,7 @@ pub(crate) fn tail_edits(desc: &str) -> Vec<EditOp> {
         .collect()
 }
 
-fn finding(
+pub(crate) fn finding(
     cause: &str,
     layer: &'static str,
     path: Option<String>,
@@ -295,6 +295,7 @@ pub(crate) fn logic_flaws(
     doc: &Document,
     ev: &Evidence,
     planned: Option<&Document>,
+    mission_turns: bool,
 ) -> Vec<Finding> {
     let paths = node_paths_with_nodes(doc);
     let mut out = Vec::new();
@@ -390,6 +391,38 @@ pub(crate) fn logic_flaws(
                 }
             }
             _ => {}
+        }
+    }
+    // A turn right before a detector in a mission that asks for no turn and
+    // no search: the detector looks the wrong way (and through
+    // a blurred image).
+    if !mission_turns {
+        for (p, n) in &paths {
+            if !matches!(n.id.as_str(), "Sequence" | "SequenceWithMemory") {
+                continue;
+            }
+            for i in 0..n.children.len().saturating_sub(1) {
+                let (a, b) = (&n.children[i], &n.children[i + 1]);
+                let turn = matches!(a.id.as_str(), "TurnLeft" | "TurnRight");
+                if turn && contains_detector(b) && !b.children.iter().any(|c| c.id == "Fallback") {
+                    let tp = format!("{p}/{}[{i}]", a.id);
+                    if !ran(ev, &tp) {
+                        continue;
+                    }
+                    out.push(finding(
+                        "extra_turn",
+                        "action",
+                        Some(tp.clone()),
+                        format!(
+                            "{tp} turns the drone {}° right before {} although the mission asks for no turn, so the detector looks the wrong way through a blurred image: remove the turn",
+                            a.attr("turn_attitude").unwrap_or("?"),
+                            b.id
+                        ),
+                        &[EditOp::RemoveNode { path: tp }],
+                    ));
+                    return out;
+                }
+            }
         }
     }
     // One option of a search grid without its detector: the option
@@ -582,7 +615,12 @@ pub(crate) fn route_flaws(
 ) -> Vec<Finding> {
     let start = k.start.position;
     let syaw = k.start.yaw_deg;
-    let want: Vec<Vec3> = legs(planned, start, syaw).iter().map(|l| l.to).collect();
+    let mut want: Vec<Vec3> = legs(planned, start, syaw).iter().map(|l| l.to).collect();
+    // A first waypoint at the start (lining up on a shape's first corner)
+    // is met before any motion.
+    while want.len() > 1 && near(want[0], start) {
+        want.remove(0);
+    }
     if want.is_empty() {
         return Vec::new();
     }

@@ -251,4 +251,4 @@ fn common_flaws_are_repaired_by_the_loop() {
 }
 
 /// The floor the full measurement must reach.
-const FLOOR: f64 = 0.60;
+const FLOOR: f64 = 0.65;

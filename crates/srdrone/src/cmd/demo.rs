@@ -254,12 +254,12 @@ pub fn run(args: Args) -> anyhow::Result<ExitCode> {
             args.seed
         );
         println!(
-            "{:<28} {:<22} {:>7}  {:<13} {:<13} stop",
+            "{:<32} {:<20} {:>7}  {:<13} {:<13} stop",
             "run", "category", "flights", "first flight", "delivered"
         );
         for r in &rows {
             println!(
-                "{:<28} {:<22} {:>7}  {:<13} {:<13} {}",
+                "{:<32} {:<20} {:>7}  {:<13} {:<13} {}",
                 r["run"].as_str().unwrap_or(""),
                 r["category"].as_str().unwrap_or(""),
                 r["flights"],
