@@ -14,7 +14,12 @@
 //! * [`report`] (Markdown/HTML with the paper's numbers beside ours, SVG
 //!   curves, flight paths, failure examples, Det/Loc/Exp);
 //! * [`build_experience`] (the training pool → frozen experience base and
-//!   gold plans).
+//!   gold plans), [`build_pool`] (gold flat plans for LLM-Planner's kNN);
+//! * [`chatfly`] (MiniSpec grammar, strict parser, skill catalogue,
+//!   interpreter over [`srdrone_drone::SkillSession`], prompt, BT → MiniSpec),
+//!   [`baselines`] (ChatFly and LLM-Planner(-HLP) drivers, re-plans that
+//!   continue the same flight), [`flat`] (flat plans, TF-IDF kNN),
+//!   [`reflect`] (REFLECT's own prompts).
 //!
 //! ```
 //! use srdrone_bench::{metrics::wilson, Method};
