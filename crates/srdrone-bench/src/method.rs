@@ -27,7 +27,7 @@
 //!   landed at planning time; TypeFly sends the live detector list);
 //!   TypeFly's `query`/`picture`/`delay`/box accessors have no counterpart
 //!   in the shared node set. *Offline adaptation*: the offline planner's
-//!   tree translated into MiniSpec ([`crate::chatfly::translate`]) and run
+//!   tree translated into MiniSpec ([`crate::chatfly::translate`](mod@crate::chatfly::translate)) and run
 //!   through the same parser and interpreter.
 //! * `llm-planner-hlp` ([`crate::baselines::planner_episode`]): static, one
 //!   attempt. With `complete`: LLM-Planner's prompt — allowed actions and

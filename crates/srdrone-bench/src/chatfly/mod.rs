@@ -9,7 +9,7 @@
 //!   (TypeFly's abbreviation rule and catalogue line format);
 //! * [`interp`]: the interpreter over a [`SkillSession`];
 //! * [`prompt`]: the ChatFly planning prompt written for drone tasks;
-//! * [`translate`]: behaviour tree → MiniSpec (the offline adaptation).
+//! * [`translate`](mod@translate): behaviour tree → MiniSpec (the offline adaptation).
 //!
 //! # Adaptation and departures (ChatFly / TypeFly `main`)
 //!
@@ -38,7 +38,7 @@
 //!   as for a behaviour tree (action paths are those of the one-node trees,
 //!   `MainTree/…`; the log header's `plan_xml` holds the MiniSpec program).
 //! * **Offline adaptation**: the offline reasoner has no free completion;
-//!   its behaviour tree is translated into MiniSpec by [`translate`] and
+//!   its behaviour tree is translated into MiniSpec by [`translate`](mod@translate) and
 //!   run through the same parser, checker and interpreter. Reports label
 //!   this "offline adaptation".
 
