@@ -130,24 +130,17 @@ pub fn tree_nodes_model(manifest: &Manifest, include_builtin: bool) -> String {
 
 /// Escapes text for an attribute value in double quotes.
 pub fn escape_attr(s: &str) -> String {
-    let mut o = String::with_capacity(s.len());
-    for c in s.chars() {
-        match c {
-            '&' => o.push_str("&amp;"),
-            '<' => o.push_str("&lt;"),
-            '>' => o.push_str("&gt;"),
-            '"' => o.push_str("&quot;"),
-            '\n' => o.push_str("&#10;"),
-            '\r' => o.push_str("&#13;"),
-            '\t' => o.push_str("&#9;"),
-            c => o.push(c),
-        }
-    }
-    o
+    escape(s, true)
 }
 
 /// Escapes character data.
 pub fn escape_text(s: &str) -> String {
+    escape(s, false)
+}
+
+/// Escapes markup characters and carriage returns; in attributes also
+/// quotes, newlines and tabs (which attribute normalisation would lose).
+fn escape(s: &str, attr: bool) -> String {
     let mut o = String::with_capacity(s.len());
     for c in s.chars() {
         match c {
@@ -155,6 +148,9 @@ pub fn escape_text(s: &str) -> String {
             '<' => o.push_str("&lt;"),
             '>' => o.push_str("&gt;"),
             '\r' => o.push_str("&#13;"),
+            '"' if attr => o.push_str("&quot;"),
+            '\n' if attr => o.push_str("&#10;"),
+            '\t' if attr => o.push_str("&#9;"),
             c => o.push(c),
         }
     }

@@ -196,46 +196,23 @@ pub fn plan_with_repair(
     validator: &dyn PlanValidator,
     max_repairs: u32,
 ) -> Result<Repaired<PlanReply>, RepairError> {
-    let mut req = req.clone();
-    let mut records = Vec::new();
-    let mut rejected = Vec::new();
-    loop {
-        let answered = match reasoner.plan(&req) {
-            Ok(a) => a,
-            Err(error) => {
-                records.extend(error.spent().cloned());
-                return Err(RepairError { error, records });
-            }
-        };
-        records.push(answered.record);
-        match validator.validate_plan(&answered.value.xml) {
-            Ok(()) => {
-                return Ok(Repaired {
-                    value: answered.value,
-                    records,
-                    rejected,
-                })
-            }
-            Err(issues) => {
-                let issues = non_empty(issues);
-                rejected.push(issues.clone());
-                if rejected.len() as u32 > max_repairs {
-                    return Err(RepairError {
-                        error: ReasonerError::InvalidPlan {
-                            attempts: records.len() as u32,
-                            issues,
-                            last_xml: answered.value.xml,
-                        },
-                        records,
-                    });
-                }
-                req.previous.push(PlanAttempt {
-                    xml: answered.value.xml,
-                    issues,
-                });
-            }
-        }
-    }
+    repair_loop(
+        req,
+        max_repairs,
+        |r| reasoner.plan(r),
+        |reply| validator.validate_plan(&reply.xml),
+        |r, reply, issues| {
+            r.previous.push(PlanAttempt {
+                xml: reply.xml,
+                issues,
+            })
+        },
+        |attempts, issues, reply| ReasonerError::InvalidPlan {
+            attempts,
+            issues,
+            last_xml: reply.xml,
+        },
+    )
 }
 
 /// Modify, validate with `validator`, and re-ask with the issues of each
@@ -247,11 +224,36 @@ pub fn modify_with_repair(
     validator: &dyn ModificationValidator,
     max_repairs: u32,
 ) -> Result<Repaired<Modification>, RepairError> {
+    repair_loop(
+        req,
+        max_repairs,
+        |r| reasoner.modify(r),
+        |m| validator.validate_modification(m),
+        |r, modification, issues| {
+            r.previous.push(ModifyAttempt {
+                modification,
+                issues,
+            })
+        },
+        |attempts, issues, _| ReasonerError::InvalidModification { attempts, issues },
+    )
+}
+
+/// The bounded ask → validate → re-ask-with-issues loop behind
+/// [`plan_with_repair`] and [`modify_with_repair`].
+fn repair_loop<Req: Clone, V>(
+    req: &Req,
+    max_repairs: u32,
+    ask: impl Fn(&Req) -> Result<Answered<V>, ReasonerError>,
+    check: impl Fn(&V) -> Result<(), Vec<ValidationIssue>>,
+    remember: impl Fn(&mut Req, V, Vec<ValidationIssue>),
+    give_up: impl FnOnce(u32, Vec<ValidationIssue>, V) -> ReasonerError,
+) -> Result<Repaired<V>, RepairError> {
     let mut req = req.clone();
     let mut records = Vec::new();
     let mut rejected = Vec::new();
     loop {
-        let answered = match reasoner.modify(&req) {
+        let answered = match ask(&req) {
             Ok(a) => a,
             Err(error) => {
                 records.extend(error.spent().cloned());
@@ -259,7 +261,7 @@ pub fn modify_with_repair(
             }
         };
         records.push(answered.record);
-        match validator.validate_modification(&answered.value) {
+        let issues = match check(&answered.value) {
             Ok(()) => {
                 return Ok(Repaired {
                     value: answered.value,
@@ -267,24 +269,14 @@ pub fn modify_with_repair(
                     rejected,
                 })
             }
-            Err(issues) => {
-                let issues = non_empty(issues);
-                rejected.push(issues.clone());
-                if rejected.len() as u32 > max_repairs {
-                    return Err(RepairError {
-                        error: ReasonerError::InvalidModification {
-                            attempts: records.len() as u32,
-                            issues,
-                        },
-                        records,
-                    });
-                }
-                req.previous.push(ModifyAttempt {
-                    modification: answered.value,
-                    issues,
-                });
-            }
+            Err(issues) => non_empty(issues),
+        };
+        rejected.push(issues.clone());
+        if rejected.len() as u32 > max_repairs {
+            let error = give_up(records.len() as u32, issues, answered.value);
+            return Err(RepairError { error, records });
         }
+        remember(&mut req, answered.value, issues);
     }
 }
 

@@ -194,14 +194,8 @@ pub fn check_literal(p: &PortModel, value: &str) -> Result<(), ValueProblem> {
 }
 
 pub(crate) fn check(cx: &Cx<'_>, out: &mut Vec<Diagnostic>) {
-    for v in cx.nodes() {
+    for (v, model) in cx.modelled_nodes() {
         let n = v.node;
-        if n.id == "SubTree" {
-            continue;
-        }
-        let Some(model) = cx.model(&n.id) else {
-            continue;
-        };
         for a in &n.attrs {
             let Some(p) = model.port(&a.name) else {
                 continue;

@@ -393,6 +393,14 @@ impl<'a> Cx<'a> {
         self.visits.iter()
     }
 
+    /// Every visited node other than `SubTree` that has a model, with it.
+    pub fn modelled_nodes(&self) -> impl Iterator<Item = (&Visit<'a>, &'a NodeModel)> {
+        self.visits
+            .iter()
+            .filter(|v| v.node.id != "SubTree")
+            .filter_map(|v| self.model(&v.node.id).map(|m| (v, m)))
+    }
+
     /// The model registered as `id` (manifest first, then trusted
     /// document models).
     pub fn model(&self, id: &str) -> Option<&'a NodeModel> {

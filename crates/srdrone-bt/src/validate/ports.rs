@@ -9,14 +9,8 @@ use super::{is_valid_port_name, suggest, Code, Cx, Diagnostic, Severity, RESERVE
 use crate::manifest::PortDirection;
 
 pub(crate) fn check(cx: &Cx<'_>, out: &mut Vec<Diagnostic>) {
-    for v in cx.nodes() {
+    for (v, model) in cx.modelled_nodes() {
         let n = v.node;
-        if n.id == "SubTree" {
-            continue;
-        }
-        let Some(model) = cx.model(&n.id) else {
-            continue;
-        };
         let declared: Vec<&str> = model.ports.iter().map(|p| p.name.as_str()).collect();
         for a in &n.attrs {
             if RESERVED_ATTRS.contains(&a.name.as_str()) || model.port(&a.name).is_some() {

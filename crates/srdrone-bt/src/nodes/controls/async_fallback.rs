@@ -5,7 +5,7 @@
 //! <AsyncFallback><AlwaysFailure/><AlwaysSuccess/></AsyncFallback>
 //! ```
 
-use super::fallback::FallbackNode;
+use super::ordered::Ordered;
 use crate::build::NodeSite;
 use crate::error::BuildErrorKind;
 use crate::node::Behavior;
@@ -19,5 +19,5 @@ pub(crate) fn decl() -> NodeDecl {
 }
 
 pub(crate) fn build(_: &mut NodeSite<'_>) -> Result<Box<dyn Behavior>, BuildErrorKind> {
-    Ok(Box::new(FallbackNode::new(true)))
+    Ok(Box::new(Ordered::fallback(true)))
 }

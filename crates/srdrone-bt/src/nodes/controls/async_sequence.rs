@@ -7,7 +7,7 @@
 //! <AsyncSequence><AlwaysSuccess/><AlwaysSuccess/></AsyncSequence>
 //! ```
 
-use super::sequence::SequenceNode;
+use super::ordered::Ordered;
 use crate::build::NodeSite;
 use crate::error::BuildErrorKind;
 use crate::node::Behavior;
@@ -21,5 +21,5 @@ pub(crate) fn decl() -> NodeDecl {
 }
 
 pub(crate) fn build(_: &mut NodeSite<'_>) -> Result<Box<dyn Behavior>, BuildErrorKind> {
-    Ok(Box::new(SequenceNode::new(true)))
+    Ok(Box::new(Ordered::sequence(true)))
 }

@@ -67,7 +67,7 @@ impl Behavior for IfThenElse {
                         "something unexpected happened in IfThenElse: the condition was SKIPPED",
                     ));
                 }
-                NodeStatus::Idle => return Err(super::sequence::idle_error(cx)),
+                NodeStatus::Idle => return Err(super::ordered::idle_error(cx)),
             }
         }
         let s = cx.tick_child(self.branch)?;

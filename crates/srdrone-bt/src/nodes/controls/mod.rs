@@ -4,6 +4,7 @@ pub(crate) mod async_fallback;
 pub(crate) mod async_sequence;
 pub(crate) mod fallback;
 pub(crate) mod if_then_else;
+pub(crate) mod ordered;
 pub(crate) mod parallel;
 pub(crate) mod parallel_all;
 pub(crate) mod reactive_fallback;

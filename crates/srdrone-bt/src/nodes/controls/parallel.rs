@@ -102,7 +102,7 @@ impl Behavior for Parallel {
                         self.failures += 1;
                     }
                     NodeStatus::Running => {}
-                    NodeStatus::Idle => return Err(super::sequence::idle_error(cx)),
+                    NodeStatus::Idle => return Err(super::ordered::idle_error(cx)),
                 }
             }
             if self.successes >= st || (sc < 0 && self.successes + skipped >= st) {

@@ -65,7 +65,7 @@ impl Behavior for ParallelAll {
                 }
                 NodeStatus::Running => {}
                 NodeStatus::Skipped => skipped += 1,
-                NodeStatus::Idle => return Err(super::sequence::idle_error(cx)),
+                NodeStatus::Idle => return Err(super::ordered::idle_error(cx)),
             }
         }
         if skipped == n {

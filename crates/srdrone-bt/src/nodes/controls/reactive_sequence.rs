@@ -60,7 +60,7 @@ impl Behavior for Reactive {
                     return Ok(stop);
                 }
                 s if s == go_on => {}
-                _ => return Err(super::sequence::idle_error(cx)),
+                _ => return Err(super::ordered::idle_error(cx)),
             };
         }
         cx.reset_children();

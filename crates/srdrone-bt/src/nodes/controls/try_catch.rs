@@ -88,18 +88,16 @@ impl Behavior for TryCatch {
                     self.current += 1;
                     self.skipped += 1;
                 }
-                NodeStatus::Idle => return Err(super::sequence::idle_error(cx)),
+                NodeStatus::Idle => return Err(super::ordered::idle_error(cx)),
             }
         }
-        let all_skipped = self.skipped == last;
-        cx.reset_children();
-        self.current = 0;
-        self.skipped = 0;
-        Ok(if all_skipped {
-            NodeStatus::Skipped
-        } else {
-            NodeStatus::Success
-        })
+        Ok(super::ordered::finish_pass(
+            cx,
+            &mut self.current,
+            &mut self.skipped,
+            last,
+            NodeStatus::Success,
+        ))
     }
 
     fn halt(&mut self, cx: &mut LeafCtx<'_>) {

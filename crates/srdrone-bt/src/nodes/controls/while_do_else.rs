@@ -67,7 +67,7 @@ impl Behavior for WhileDoElse {
                     reason: "WhileDoElse returned IDLE because its condition was SKIPPED (BT.CPP 4.10 quirk Q3)".into(),
                 }));
             }
-            NodeStatus::Idle => return Err(super::sequence::idle_error(cx)),
+            NodeStatus::Idle => return Err(super::ordered::idle_error(cx)),
         };
         if s == NodeStatus::Running {
             return Ok(NodeStatus::Running);

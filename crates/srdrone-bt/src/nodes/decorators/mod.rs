@@ -1,6 +1,7 @@
 //! Decorator nodes (exactly one child). The engine resets a completed child
 //! to IDLE after every tick of its decorator (spec §4).
 
+pub(crate) mod counted;
 pub(crate) mod delay;
 pub(crate) mod force_failure;
 pub(crate) mod force_success;

@@ -8,11 +8,11 @@
 //! <RetryUntilSuccessful num_attempts="3"><ForwardDetect2D/></RetryUntilSuccessful>
 //! ```
 
+use super::counted::Counted;
 use crate::build::NodeSite;
-use crate::error::{BuildErrorKind, NodeError, TickError};
-use crate::node::{Behavior, LeafCtx};
+use crate::error::BuildErrorKind;
+use crate::node::Behavior;
 use crate::port::{NodeDecl, PortDecl};
-use crate::status::NodeStatus;
 
 const NUM_ATTEMPTS: &str = "num_attempts";
 
@@ -25,60 +25,5 @@ pub(crate) fn decl() -> NodeDecl {
 }
 
 pub(crate) fn build(_: &mut NodeSite<'_>) -> Result<Box<dyn Behavior>, BuildErrorKind> {
-    Ok(Box::new(Retry { tries: 0 }))
-}
-
-struct Retry {
-    tries: i64,
-}
-
-impl Behavior for Retry {
-    fn tick(&mut self, cx: &mut LeafCtx<'_>) -> Result<NodeStatus, TickError> {
-        let mut max = cx
-            .get_input::<i32>(NUM_ATTEMPTS)
-            .map_err(|e| cx.err(e.into()))? as i64;
-        let opts = cx.opts();
-        let mut do_loop = self.tries < max || max == -1;
-        cx.set_running();
-        let mut iterations = 0u64;
-        while do_loop {
-            iterations += 1;
-            if iterations > opts.max_loop {
-                return Err(cx.err(NodeError::LoopLimit(opts.max_loop)));
-            }
-            let prev = cx.child_status(0);
-            match cx.tick_child(0)? {
-                NodeStatus::Success => {
-                    self.tries = 0;
-                    cx.reset_child(0);
-                    return Ok(NodeStatus::Success);
-                }
-                NodeStatus::Failure => {
-                    self.tries += 1;
-                    if let Ok(m) = cx.get_input::<i32>(NUM_ATTEMPTS) {
-                        max = m as i64;
-                    }
-                    do_loop = self.tries < max || max == -1;
-                    cx.reset_child(0);
-                    if opts.yield_loops && prev == NodeStatus::Idle && do_loop {
-                        cx.emit_wake_up();
-                        return Ok(NodeStatus::Running);
-                    }
-                }
-                NodeStatus::Running => return Ok(NodeStatus::Running),
-                NodeStatus::Skipped => {
-                    cx.reset_child(0);
-                    return Ok(NodeStatus::Skipped);
-                }
-                NodeStatus::Idle => return Err(cx.logic("child returned IDLE")),
-            }
-        }
-        self.tries = 0;
-        Ok(NodeStatus::Failure)
-    }
-
-    fn halt(&mut self, cx: &mut LeafCtx<'_>) {
-        self.tries = 0;
-        cx.reset_children();
-    }
+    Ok(Box::new(Counted::retry(NUM_ATTEMPTS)))
 }
