@@ -51,6 +51,7 @@ enum Command {
 }
 
 fn main() -> ExitCode {
+    quiet_broken_pipe();
     let cli = match Cli::try_parse() {
         Ok(cli) => cli,
         Err(e) => {
@@ -66,6 +67,27 @@ fn main() -> ExitCode {
             ExitCode::from(2)
         }
     }
+}
+
+/// `srdrone … | head` closes stdout early; `println!` then panics with
+/// "failed printing to stdout: Broken pipe". The reader chose to stop, so
+/// this is not an error of ours: end quietly with 0, as other Unix tools do.
+/// Every other panic goes to the default hook. (Rust ignores SIGPIPE, so
+/// sockets keep returning EPIPE errors to the MAVLink code as before.)
+fn quiet_broken_pipe() {
+    let default = std::panic::take_hook();
+    std::panic::set_hook(Box::new(move |info| {
+        let msg = info
+            .payload()
+            .downcast_ref::<String>()
+            .map(String::as_str)
+            .or_else(|| info.payload().downcast_ref::<&str>().copied())
+            .unwrap_or("");
+        if msg.starts_with("failed printing to stdout") && msg.contains("Broken pipe") {
+            std::process::exit(0);
+        }
+        default(info);
+    }));
 }
 
 /// Dispatches to one function per subcommand.

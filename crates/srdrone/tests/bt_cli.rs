@@ -2,7 +2,7 @@
 
 use std::path::PathBuf;
 
-use crate::util::srdrone;
+use crate::util::{bin, srdrone};
 
 fn fixtures() -> PathBuf {
     PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("tests/trees/bt")
@@ -244,4 +244,23 @@ fn run_prints_ticks_blackboard_and_trace() {
     assert_eq!(out.trim(), "tick 1: RUNNING");
     let (code, _, _) = run(&["bt", "run", "invalid.xml"]);
     assert_eq!(code, 2);
+}
+
+/// `srdrone … | head`: the reader closes the pipe early; the binary ends
+/// quietly with 0 instead of panicking on the failed print.
+#[test]
+fn closed_stdout_is_not_a_panic() {
+    use std::process::{Command, Stdio};
+    let mut child = Command::new(bin())
+        .args(["bt", "nodes", "--profile", "indoor-px4"])
+        .current_dir(crate::util::repo_root())
+        .stdout(Stdio::piped())
+        .stderr(Stdio::piped())
+        .spawn()
+        .expect("spawn srdrone");
+    drop(child.stdout.take()); // the reader goes away before anything is read
+    let out = child.wait_with_output().expect("wait for srdrone");
+    let stderr = String::from_utf8_lossy(&out.stderr);
+    assert!(!stderr.contains("panicked"), "stderr: {stderr}");
+    assert_eq!(out.status.code(), Some(0), "stderr: {stderr}");
 }
