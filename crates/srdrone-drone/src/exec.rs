@@ -7,14 +7,10 @@ use std::cell::RefCell;
 use std::collections::HashMap;
 use std::path::PathBuf;
 use std::rc::Rc;
-use std::time::Duration;
 
 use srdrone_bt::validate::Diagnostic;
-use srdrone_bt::{Factory, ManualClock, NodeStatus, VecCollector};
-use srdrone_msg::{
-    FlightEnd, FlightHeader, FlightLog, FlightMode, LandedState, Task, TransitionRecord, Vehicle,
-    VehicleError,
-};
+use srdrone_bt::{Factory, ManualClock, VecCollector};
+use srdrone_msg::{FlightHeader, FlightLog, Task, TransitionRecord, Vehicle};
 use srdrone_sim::{SimParams, SimVehicle};
 
 use crate::drone::DroneCtx;
@@ -137,32 +133,46 @@ pub fn fly(task: &Task, plan_xml: &str, opts: &ExecOptions) -> Result<FlightLog,
         .unwrap_or_else(|| profile.sim_params());
     let radius = params.radius_m;
     let sim = SimVehicle::new(world.clone(), task.start, params, opts.seed)?;
-    let mut envelope = Envelope::new(opts.envelope, task.room, radius, &profile.limits);
-    let mut briefed = srdrone_msg::Scene {
-        room: task.room,
-        objects: task.briefing.objects.clone(),
-    };
-    envelope.add_zones_from(&briefed);
-    envelope.add_zones_from(&world);
-    briefed.objects.clear();
-    let header = FlightHeader {
-        schema_version: SCHEMA_VERSION,
-        task_id: Some(task.id.clone()),
-        instruction: Some(task.instruction.clone()),
-        seed: opts.seed,
-        plan_xml: String::new(),
-        profile: String::new(),
-        vehicle: String::new(),
-        envelope: String::new(),
-        start: task.start,
-        briefing: task.briefing.clone(),
-        world,
-        telemetry_period_us: CONTROL_PERIOD_US,
-    };
     let vehicle: Rc<RefCell<dyn Vehicle>> = Rc::new(RefCell::new(sim));
     fly_vehicle(
         vehicle,
         plan_xml,
+        VehicleFlight::for_task(task, profile, opts, world, radius),
+    )
+}
+
+impl VehicleFlight {
+    /// The flight of `task` in `world` (the task's ground truth for
+    /// `opts.seed`, recorded for the oracle) with `opts`: the envelope holds
+    /// the room, `radius_m` of the vehicle and the no-fly zones of the
+    /// briefing and the world; the header names the task and the seed.
+    pub fn for_task(
+        task: &Task,
+        profile: Profile,
+        opts: &ExecOptions,
+        world: srdrone_msg::Scene,
+        radius_m: f64,
+    ) -> VehicleFlight {
+        let mut envelope = Envelope::new(opts.envelope, task.room, radius_m, &profile.limits);
+        envelope.add_zones_from(&srdrone_msg::Scene {
+            room: task.room,
+            objects: task.briefing.objects.clone(),
+        });
+        envelope.add_zones_from(&world);
+        let header = FlightHeader {
+            schema_version: SCHEMA_VERSION,
+            task_id: Some(task.id.clone()),
+            instruction: Some(task.instruction.clone()),
+            seed: opts.seed,
+            plan_xml: String::new(),
+            profile: String::new(),
+            vehicle: String::new(),
+            envelope: String::new(),
+            start: task.start,
+            briefing: task.briefing.clone(),
+            world,
+            telemetry_period_us: CONTROL_PERIOD_US,
+        };
         VehicleFlight {
             header,
             profile,
@@ -170,8 +180,8 @@ pub fn fly(task: &Task, plan_xml: &str, opts: &ExecOptions) -> Result<FlightLog,
             time_limit_s: opts.time_limit_s,
             record_transitions: opts.record_transitions,
             settle_s: opts.settle_s,
-        },
-    )
+        }
+    }
 }
 
 /// Flies `plan_xml` on any vehicle (simulator or MAVLink). Validates the
@@ -228,108 +238,30 @@ pub fn fly_vehicle(
             }));
         }
     };
-    let spin = |recorder: &Recorder| -> Result<(), VehicleError> {
-        let r = vehicle.borrow_mut().spin(CONTROL_PERIOD_US);
-        let v = vehicle.borrow();
-        recorder.telemetry(sample(&*v));
-        drop(v);
-        let ev = vehicle.borrow_mut().drain_events();
-        recorder.events(envelope.borrow_mut().drain_events());
-        recorder.events(ev);
-        r
+    let rig = crate::control::Rig {
+        vehicle: &vehicle,
+        envelope: &envelope,
+        recorder: &recorder,
     };
-
-    let end: (NodeStatus, String, bool) = loop {
-        let now = vehicle.borrow().time_us();
-        clock.set(Duration::from_micros(now - t0));
-        let r = tree.tick_once();
-        drain_transitions(&recorder);
-        recorder.events(envelope.borrow_mut().drain_events());
-        match r {
-            Ok(NodeStatus::Running) => {}
-            Ok(s) => {
-                break (s, "tree finished".into(), false);
-            }
-            Err(e) => {
-                tree.halt();
-                drain_transitions(&recorder);
-                break (NodeStatus::Failure, format!("tick error: {e}"), false);
-            }
-        }
-        if now >= limit_us {
-            tree.halt();
-            drain_transitions(&recorder);
-            break (
-                NodeStatus::Idle,
-                format!("time limit of {} s reached", cfg.time_limit_s),
-                false,
-            );
-        }
-        match spin(&recorder) {
-            Ok(()) => {}
-            Err(VehicleError::Crashed(why)) => {
-                // Let the nodes see the crash and fail with the reason.
-                let now = vehicle.borrow().time_us();
-                clock.set(Duration::from_micros(now - t0));
-                let _ = tree.tick_once();
-                tree.halt();
-                drain_transitions(&recorder);
-                break (NodeStatus::Failure, format!("crash: {why}"), true);
-            }
-            Err(e) => {
-                tree.halt();
-                drain_transitions(&recorder);
-                break (NodeStatus::Failure, format!("vehicle error: {e}"), false);
-            }
-        }
-        if d.crashed() {
-            let _ = tree.tick_once();
-            tree.halt();
-            drain_transitions(&recorder);
-            break (NodeStatus::Failure, "crash".into(), true);
-        }
-    };
-    let (status, reason, mut crashed) = end;
-    // Settle: let a landing finish, and give the telemetry a short tail.
+    let end = crate::control::tick_until_done(
+        &mut tree,
+        &clock,
+        t0,
+        limit_us,
+        cfg.time_limit_s,
+        &rig,
+        &d,
+        drain_transitions,
+    );
+    let mut crashed = end.crashed;
     if !crashed {
-        let settle_until = vehicle.borrow().time_us() + (cfg.settle_s * 1e6) as u64;
-        let mut tail = 25u32; // 0.5 s of tail after any landing
-        loop {
-            let st = vehicle.borrow().status();
-            let landing = st.mode == FlightMode::Land && st.landed != LandedState::OnGround;
-            if !landing {
-                if tail == 0 {
-                    break;
-                }
-                tail -= 1;
-            }
-            if vehicle.borrow().time_us() >= settle_until {
-                break;
-            }
-            if let Err(VehicleError::Crashed(_)) = spin(&recorder) {
-                crashed = true;
-                break;
-            }
-        }
+        crashed = crate::control::settle(&rig, cfg.settle_s);
     }
     let t_end = vehicle.borrow().time_us();
-    let rec = recorder.take();
-    let mut log = FlightLog::new(header);
-    log.telemetry = rec.telemetry;
-    log.actions = rec.actions;
-    let mut events = rec.events;
-    events.sort_by_key(|e| e.t_us);
-    log.events = events;
-    log.transitions = rec.transitions;
-    log.end = Some(FlightEnd {
-        t_us: t_end,
-        tree_status: match status {
-            NodeStatus::Success => "SUCCESS".into(),
-            NodeStatus::Failure => "FAILURE".into(),
-            _ => "HALTED".into(),
-        },
-        reason,
-        crashed,
-    });
+    let log = crate::control::assemble(
+        header,
+        recorder.take(),
+        crate::control::end_record(t_end, end.status, end.reason, crashed),
+    );
     Ok(log)
 }

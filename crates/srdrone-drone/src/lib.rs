@@ -44,6 +44,7 @@
 
 #![deny(missing_docs)]
 
+mod control;
 pub mod drone;
 pub mod envelope;
 pub mod error;

@@ -47,15 +47,12 @@
 use std::cell::RefCell;
 use std::collections::{BTreeMap, HashMap};
 use std::rc::Rc;
-use std::time::Duration;
 
 use srdrone_bt::{Factory, ManualClock, NodeStatus, Value, VecCollector};
-use srdrone_msg::{
-    FlightEnd, FlightHeader, FlightLog, FlightMode, LandedState, Pose, Task, TransitionRecord,
-    Vehicle, VehicleError,
-};
+use srdrone_msg::{FlightHeader, FlightLog, LandedState, Pose, Task, TransitionRecord, Vehicle};
 use srdrone_sim::SimVehicle;
 
+use crate::control::end_record;
 use crate::drone::DroneCtx;
 use crate::envelope::Envelope;
 use crate::error::ExecError;
@@ -283,77 +280,29 @@ impl SkillSession {
                 }));
             }
         };
-        let vehicle = self.vehicle.clone();
-        let envelope = self.envelope.clone();
-        let spin = |recorder: &Recorder| -> Result<(), VehicleError> {
-            let r = vehicle.borrow_mut().spin(CONTROL_PERIOD_US);
-            let v = vehicle.borrow();
-            recorder.telemetry(sample(&*v));
-            drop(v);
-            let ev = vehicle.borrow_mut().drain_events();
-            recorder.events(envelope.borrow_mut().drain_events());
-            recorder.events(ev);
-            r
-        };
         let rec = self.recorder.clone();
-        let (status, reason, crashed, timed_out) = loop {
-            let now = vehicle.borrow().time_us();
-            clock.set(Duration::from_micros(now - t_tree));
-            let r = tree.tick_once();
-            drain(&rec);
-            rec.events(envelope.borrow_mut().drain_events());
-            match r {
-                Ok(NodeStatus::Running) => {}
-                Ok(s) => break (s, "tree finished".to_string(), false, false),
-                Err(e) => {
-                    tree.halt();
-                    drain(&rec);
-                    break (
-                        NodeStatus::Failure,
-                        format!("tick error: {e}"),
-                        false,
-                        false,
-                    );
-                }
-            }
-            if now >= self.limit_us {
-                tree.halt();
-                drain(&rec);
-                break (
-                    NodeStatus::Idle,
-                    format!("time limit of {} s reached", self.time_limit_s),
-                    false,
-                    true,
-                );
-            }
-            match spin(&rec) {
-                Ok(()) => {}
-                Err(VehicleError::Crashed(why)) => {
-                    let now = vehicle.borrow().time_us();
-                    clock.set(Duration::from_micros(now - t_tree));
-                    let _ = tree.tick_once();
-                    tree.halt();
-                    drain(&rec);
-                    break (NodeStatus::Failure, format!("crash: {why}"), true, false);
-                }
-                Err(e) => {
-                    tree.halt();
-                    drain(&rec);
-                    break (
-                        NodeStatus::Failure,
-                        format!("vehicle error: {e}"),
-                        true,
-                        false,
-                    );
-                }
-            }
-            if self.ctx.crashed() {
-                let _ = tree.tick_once();
-                tree.halt();
-                drain(&rec);
-                break (NodeStatus::Failure, "crash".to_string(), true, false);
-            }
+        let rig = crate::control::Rig {
+            vehicle: &self.vehicle,
+            envelope: &self.envelope,
+            recorder: &rec,
         };
+        let end = crate::control::tick_until_done(
+            &mut tree,
+            &clock,
+            t_tree,
+            self.limit_us,
+            self.time_limit_s,
+            &rig,
+            &self.ctx,
+            drain,
+        );
+        // a vehicle error ends the session like a crash
+        let (status, reason, crashed, timed_out) = (
+            end.status,
+            end.reason,
+            end.crashed || end.vehicle_error,
+            end.timed_out,
+        );
         for (k, v) in tree.blackboard().entries() {
             self.vars.insert(k, v);
         }
@@ -376,25 +325,16 @@ impl SkillSession {
         let all = self.recorder.take();
         let copy = all.clone();
         restore(&self.recorder, all);
-        let mut log = FlightLog::new(self.header.clone());
-        log.telemetry = copy.telemetry;
-        log.actions = copy.actions;
-        let mut events = copy.events;
-        events.sort_by_key(|e| e.t_us);
-        log.events = events;
-        log.transitions = copy.transitions;
         let (status, reason, crashed) = match (&self.end, last) {
             (Some(e), _) => e.clone(),
             (None, Some(o)) => (o.status, o.reason.clone(), o.crashed),
             (None, None) => (NodeStatus::Success, "no plan ran".into(), false),
         };
-        log.end = Some(end_record(
-            self.vehicle.borrow().time_us(),
-            status,
-            reason,
-            crashed,
-        ));
-        log
+        crate::control::assemble(
+            self.header.clone(),
+            copy,
+            end_record(self.vehicle.borrow().time_us(), status, reason, crashed),
+        )
     }
 
     /// Ends the flight: lets a landing finish (up to the settle time), adds
@@ -413,42 +353,19 @@ impl SkillSession {
         } = self;
         let (status, reason, mut crashed) = end.unwrap_or((status, reason.to_string(), false));
         if !crashed {
-            let settle_until = vehicle.borrow().time_us() + (settle_s * 1e6) as u64;
-            let mut tail = 25u32;
-            loop {
-                let st = vehicle.borrow().status();
-                let landing = st.mode == FlightMode::Land && st.landed != LandedState::OnGround;
-                if !landing {
-                    if tail == 0 {
-                        break;
-                    }
-                    tail -= 1;
-                }
-                if vehicle.borrow().time_us() >= settle_until {
-                    break;
-                }
-                let r = vehicle.borrow_mut().spin(CONTROL_PERIOD_US);
-                recorder.telemetry(sample(&*vehicle.borrow()));
-                let ev = vehicle.borrow_mut().drain_events();
-                recorder.events(envelope.borrow_mut().drain_events());
-                recorder.events(ev);
-                if let Err(VehicleError::Crashed(_)) = r {
-                    crashed = true;
-                    break;
-                }
-            }
+            let rig = crate::control::Rig {
+                vehicle: &vehicle,
+                envelope: &envelope,
+                recorder: &recorder,
+            };
+            crashed = crate::control::settle(&rig, settle_s);
         }
         let t_end = vehicle.borrow().time_us();
-        let rec = recorder.take();
-        let mut log = FlightLog::new(header);
-        log.telemetry = rec.telemetry;
-        log.actions = rec.actions;
-        let mut events = rec.events;
-        events.sort_by_key(|e| e.t_us);
-        log.events = events;
-        log.transitions = rec.transitions;
-        log.end = Some(end_record(t_end, status, reason, crashed));
-        log
+        crate::control::assemble(
+            header,
+            recorder.take(),
+            end_record(t_end, status, reason, crashed),
+        )
     }
 
     /// [`finish_with`](Self::finish_with) for a program that ran to its
@@ -468,17 +385,4 @@ fn restore(rec: &Recorder, all: crate::recorder::Records) {
         rec.telemetry(t);
     }
     rec.transitions(all.transitions);
-}
-
-fn end_record(t_us: u64, status: NodeStatus, reason: String, crashed: bool) -> FlightEnd {
-    FlightEnd {
-        t_us,
-        tree_status: match status {
-            NodeStatus::Success => "SUCCESS".into(),
-            NodeStatus::Failure => "FAILURE".into(),
-            _ => "HALTED".into(),
-        },
-        reason,
-        crashed,
-    }
 }

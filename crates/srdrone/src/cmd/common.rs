@@ -104,39 +104,11 @@ pub fn fly_mavlink(
         .map_err(|e| ExecError::Options(format!("task world for seed {}: {e}", opts.seed)))?;
     world.room = task.room;
     let radius = profile.sim_params().radius_m;
-    let mut envelope =
-        srdrone_drone::Envelope::new(opts.envelope, task.room, radius, &profile.limits);
-    envelope.add_zones_from(&srdrone_msg::Scene {
-        room: task.room,
-        objects: task.briefing.objects.clone(),
-    });
-    envelope.add_zones_from(&world);
-    let header = srdrone_msg::FlightHeader {
-        schema_version: srdrone_msg::FLIGHT_LOG_SCHEMA_VERSION,
-        task_id: Some(task.id.clone()),
-        instruction: Some(task.instruction.clone()),
-        seed: opts.seed,
-        plan_xml: String::new(),
-        profile: String::new(),
-        vehicle: String::new(),
-        envelope: String::new(),
-        start: task.start,
-        briefing: task.briefing.clone(),
-        world,
-        telemetry_period_us: srdrone_drone::exec::CONTROL_PERIOD_US,
-    };
     let vehicle: Rc<RefCell<dyn srdrone_msg::Vehicle>> = Rc::new(RefCell::new(v));
     srdrone_drone::fly_vehicle(
         vehicle,
         plan,
-        srdrone_drone::VehicleFlight {
-            header,
-            profile: profile.clone(),
-            envelope,
-            time_limit_s: opts.time_limit_s,
-            record_transitions: opts.record_transitions,
-            settle_s: opts.settle_s,
-        },
+        srdrone_drone::VehicleFlight::for_task(task, profile.clone(), opts, world, radius),
     )
 }
 
