@@ -144,3 +144,45 @@ fn offline_run_writes_results_and_report_and_resumes() {
     };
     assert_eq!(sr(&v), sr(&v2));
 }
+
+/// Run from outside the checkout with every default: the tasks, profiles,
+/// frozen base, pool and failure set are found in the checkout, and the
+/// report names the commit.
+#[test]
+fn defaults_are_found_from_any_directory() {
+    let dir = tempfile::tempdir().unwrap();
+    let out = srdrone(
+        dir.path(),
+        &[
+            "bench",
+            "--methods",
+            "chatfly",
+            "--tasks",
+            "T01",
+            "--trials",
+            "1",
+            "--failset",
+            "none",
+            "--out",
+            "out",
+            "--json",
+        ],
+    );
+    assert_eq!(
+        out.status.code(),
+        Some(0),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    assert_eq!(json_of(&out)["success"], true);
+    let report = std::fs::read_to_string(dir.path().join("out/report.md")).unwrap();
+    let git_checkout = std::process::Command::new("git")
+        .arg("-C")
+        .arg(crate::util::repo_root())
+        .args(["rev-parse", "HEAD"])
+        .output()
+        .is_ok_and(|o| o.status.success());
+    if git_checkout {
+        assert!(!report.contains("Commit: unknown"), "{report}");
+    }
+}

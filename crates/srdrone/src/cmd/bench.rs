@@ -11,6 +11,8 @@ use srdrone_bench::{
 };
 use srdrone_reason::{Reasoner, SpecContext};
 
+use super::common;
+
 /// Arguments of `srdrone bench`.
 #[derive(clap::Args, Debug)]
 pub struct Args {
@@ -95,9 +97,14 @@ fn bad(msg: String, json: bool) -> ExitCode {
     ExitCode::from(2)
 }
 
+/// The commit of the checkout this binary was built from (`-dirty` when
+/// it has uncommitted changes), for the report.
 fn commit() -> Option<String> {
+    let dir = Path::new(env!("CARGO_MANIFEST_DIR")).join("../..");
     let out = std::process::Command::new("git")
-        .args(["rev-parse", "HEAD"])
+        .arg("-C")
+        .arg(&dir)
+        .args(["describe", "--always", "--dirty", "--abbrev=40"])
         .output()
         .ok()?;
     out.status
@@ -107,8 +114,20 @@ fn commit() -> Option<String> {
 }
 
 /// Runs `srdrone bench`.
-pub fn run(args: Args) -> anyhow::Result<ExitCode> {
+pub fn run(mut args: Args) -> anyhow::Result<ExitCode> {
     let json_out = args.json;
+    // The defaults name the checkout's data; find it from anywhere.
+    args.tasks_dir = common::in_checkout(&args.tasks_dir);
+    args.profiles_dir = common::in_checkout(&args.profiles_dir);
+    args.pool = common::in_checkout(&args.pool);
+    if args.failset.as_os_str() != "none" {
+        args.failset = common::in_checkout(&args.failset);
+    }
+    if args.experience != "none" {
+        args.experience = common::in_checkout(Path::new(&args.experience))
+            .to_string_lossy()
+            .into_owned();
+    }
     let methods = match Method::parse_list(&args.methods) {
         Ok(m) => m,
         Err(e) => return Ok(bad(e.to_string(), json_out)),
@@ -135,7 +154,15 @@ pub fn run(args: Args) -> anyhow::Result<ExitCode> {
                 json_out,
             ))
         }
-        Err(e) => return Ok(bad(e.to_string(), json_out)),
+        Err(e) => {
+            return Ok(bad(
+                format!(
+                    "reading the task files in {}: {e}",
+                    args.tasks_dir.display()
+                ),
+                json_out,
+            ))
+        }
     };
     // The reasoner; LLM exchanges are recorded beside the results.
     if let Err(e) = std::fs::create_dir_all(&args.out) {
@@ -268,10 +295,9 @@ pub fn run(args: Args) -> anyhow::Result<ExitCode> {
         for s in &sums {
             let cells: Vec<String> = srdrone_bench::paper::CATEGORIES
                 .iter()
-                .map(|c| {
-                    s.sr.get(*c)
-                        .map(|r| format!("{:>5.1}%", r.rate * 100.0))
-                        .unwrap_or_default()
+                .map(|c| match s.sr.get(*c) {
+                    Some(r) if r.n > 0 => format!("{:>5.1}%", r.rate * 100.0),
+                    _ => format!("{:>6}", "–"),
                 })
                 .collect();
             println!(

@@ -28,6 +28,24 @@ pub fn tasks_dir() -> Option<PathBuf> {
     cands.into_iter().find(|p| p.is_dir())
 }
 
+/// A default data path such as `tasks` or `data/bench/experience.jsonl`:
+/// as given when it exists (relative to the working directory), else the
+/// same path in the checkout this binary was built from, else as given (so
+/// the error names what was asked for).
+pub fn in_checkout(rel: &Path) -> PathBuf {
+    if rel.is_absolute() || rel.exists() {
+        return rel.to_path_buf();
+    }
+    let built = PathBuf::from(env!("CARGO_MANIFEST_DIR"))
+        .join("../..")
+        .join(rel);
+    if built.exists() {
+        built
+    } else {
+        rel.to_path_buf()
+    }
+}
+
 /// Builds the reasoner named by `--llm` (or `SRDRONE_LLM`, else `offline`).
 pub fn reasoner(flag: Option<&str>, record: Option<&Path>) -> anyhow::Result<Box<dyn Reasoner>> {
     let ctx = SpecContext {

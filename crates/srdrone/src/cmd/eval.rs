@@ -377,6 +377,9 @@ fn gen_failset(
     no_logs: bool,
     json: bool,
 ) -> anyhow::Result<ExitCode> {
+    let tasks_dir = &super::common::in_checkout(tasks_dir);
+    let plans_dir = &super::common::in_checkout(plans_dir);
+    let profiles_dir = super::common::in_checkout(&profiles_dir);
     let tasks = match srdrone_eval::load_tasks_dir(tasks_dir) {
         Ok(t) => t,
         Err(e) => return Ok(bad(e.to_string(), json)),
@@ -441,6 +444,10 @@ fn bench(
     limit: Option<usize>,
     json: bool,
 ) -> anyhow::Result<ExitCode> {
+    // The defaults name the checkout's data; find it from anywhere.
+    let dir = &super::common::in_checkout(dir);
+    let tasks_dir = &super::common::in_checkout(tasks_dir);
+    let profiles_dir = super::common::in_checkout(&profiles_dir);
     let labels = match failset::read_labels(dir) {
         Ok(l) => l,
         Err(e) => return Ok(bad(e.to_string(), json)),
