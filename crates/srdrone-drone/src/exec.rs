@@ -113,18 +113,36 @@ pub fn validate_plan(
 /// Flies `plan_xml` for `task` in the simulator with `opts`. The plan is
 /// validated against the profile first (an invalid plan never flies).
 pub fn fly(task: &Task, plan_xml: &str, opts: &ExecOptions) -> Result<FlightLog, ExecError> {
+    let profile = task_profile(task, opts)?;
+    // Validate before building the world: no flight for an invalid plan.
+    validate_plan(plan_xml, &profile)?;
+    let (sim, flight) = sim_flight(task, opts, profile)?;
+    let vehicle: Rc<RefCell<dyn Vehicle>> = Rc::new(RefCell::new(sim));
+    fly_vehicle(vehicle, plan_xml, flight)
+}
+
+/// The profile a simulated flight of `task` uses (`opts.profile`, else the
+/// task's, resolved in `opts.profiles_dir`), after checking the options.
+pub(crate) fn task_profile(task: &Task, opts: &ExecOptions) -> Result<Profile, ExecError> {
     if !(opts.time_limit_s.is_finite() && opts.time_limit_s > 0.0) {
         return Err(ExecError::Options(format!(
             "time limit must be positive, got {}",
             opts.time_limit_s
         )));
     }
-    let profile = match &opts.profile {
+    Ok(match &opts.profile {
         Some(p) => p.clone(),
         None => Profile::resolve(&task.profile, opts.profiles_dir.as_deref())?,
-    };
-    // Validate before building the world: no flight for an invalid plan.
-    validate_plan(plan_xml, &profile)?;
+    })
+}
+
+/// The simulator for `task`'s world at `opts.seed` and the flight around
+/// it ([`VehicleFlight::for_task`]).
+pub(crate) fn sim_flight(
+    task: &Task,
+    opts: &ExecOptions,
+    profile: Profile,
+) -> Result<(SimVehicle, VehicleFlight), ExecError> {
     let mut world = srdrone_sim::instantiate(task, opts.seed)?;
     world.room = task.room;
     let params = opts
@@ -133,12 +151,8 @@ pub fn fly(task: &Task, plan_xml: &str, opts: &ExecOptions) -> Result<FlightLog,
         .unwrap_or_else(|| profile.sim_params());
     let radius = params.radius_m;
     let sim = SimVehicle::new(world.clone(), task.start, params, opts.seed)?;
-    let vehicle: Rc<RefCell<dyn Vehicle>> = Rc::new(RefCell::new(sim));
-    fly_vehicle(
-        vehicle,
-        plan_xml,
-        VehicleFlight::for_task(task, profile, opts, world, radius),
-    )
+    let flight = VehicleFlight::for_task(task, profile, opts, world, radius);
+    Ok((sim, flight))
 }
 
 impl VehicleFlight {

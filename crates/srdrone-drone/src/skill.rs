@@ -50,15 +50,16 @@ use std::rc::Rc;
 
 use srdrone_bt::{Factory, ManualClock, NodeStatus, Value, VecCollector};
 use srdrone_msg::{FlightHeader, FlightLog, LandedState, Pose, Task, TransitionRecord, Vehicle};
-use srdrone_sim::SimVehicle;
 
 use crate::control::end_record;
 use crate::drone::DroneCtx;
 use crate::envelope::Envelope;
 use crate::error::ExecError;
-use crate::exec::{register_nodes, validate_plan, ExecOptions, CONTROL_PERIOD_US};
+use crate::exec::{
+    register_nodes, sim_flight, task_profile, validate_plan, ExecOptions, VehicleFlight,
+};
 use crate::profile::Profile;
-use crate::recorder::{sample, Recorder, SCHEMA_VERSION};
+use crate::recorder::{sample, Recorder};
 
 /// How one tree of a session ended.
 #[derive(Debug, Clone, PartialEq)]
@@ -110,48 +111,19 @@ impl SkillSession {
     /// is written to the log header's `plan_xml` (the program or first
     /// plan the session flies, for the record).
     pub fn sim(task: &Task, opts: &ExecOptions, plan: &str) -> Result<SkillSession, ExecError> {
-        if !(opts.time_limit_s.is_finite() && opts.time_limit_s > 0.0) {
-            return Err(ExecError::Options(format!(
-                "time limit must be positive, got {}",
-                opts.time_limit_s
-            )));
-        }
-        let profile = match &opts.profile {
-            Some(p) => p.clone(),
-            None => Profile::resolve(&task.profile, opts.profiles_dir.as_deref())?,
-        };
-        let mut world = srdrone_sim::instantiate(task, opts.seed)?;
-        world.room = task.room;
-        let params = opts
-            .sim_params
-            .clone()
-            .unwrap_or_else(|| profile.sim_params());
-        let radius = params.radius_m;
-        let sim = SimVehicle::new(world.clone(), task.start, params, opts.seed)?;
-        let mut envelope = Envelope::new(opts.envelope, task.room, radius, &profile.limits);
-        let mut briefed = srdrone_msg::Scene {
-            room: task.room,
-            objects: task.briefing.objects.clone(),
-        };
-        envelope.add_zones_from(&briefed);
-        envelope.add_zones_from(&world);
-        briefed.objects.clear();
-        let envelope_mode = envelope.mode;
+        let profile = task_profile(task, opts)?;
+        let (sim, flight) = sim_flight(task, opts, profile)?;
+        let VehicleFlight {
+            mut header,
+            profile,
+            envelope,
+            ..
+        } = flight;
         let vehicle: Rc<RefCell<dyn Vehicle>> = Rc::new(RefCell::new(sim));
-        let header = FlightHeader {
-            schema_version: SCHEMA_VERSION,
-            task_id: Some(task.id.clone()),
-            instruction: Some(task.instruction.clone()),
-            seed: opts.seed,
-            plan_xml: plan.to_string(),
-            profile: profile.name.clone(),
-            vehicle: vehicle.borrow().describe(),
-            envelope: envelope_mode.as_str().to_string(),
-            start: task.start,
-            briefing: task.briefing.clone(),
-            world,
-            telemetry_period_us: CONTROL_PERIOD_US,
-        };
+        header.plan_xml = plan.to_string();
+        header.profile = profile.name.clone();
+        header.vehicle = vehicle.borrow().describe();
+        header.envelope = envelope.mode.as_str().to_string();
         let recorder = Recorder::new();
         let envelope = Rc::new(RefCell::new(envelope));
         let mut factory = Factory::new();
