@@ -782,23 +782,11 @@ pub fn modify(
         let (operation, rationale): (String, String);
         match cause.as_str() {
             "nfz_entry" => {
-                let corners = data(&fnd.description, "waypoints")
-                    .map(|w| tuples(&w))
-                    .unwrap_or_default();
-                let Some(p) = target.clone() else { continue };
-                let Some((par, idx)) = parent_and_index(&p) else {
+                let Some((p, corners, inserts)) = waypoints_before(&fnd.description, &target)
+                else {
                     continue;
                 };
-                if corners.is_empty() {
-                    continue;
-                }
-                for (i, c) in corners.iter().enumerate() {
-                    edits.push(EditOp::InsertChild {
-                        parent: par.clone(),
-                        index: idx + i,
-                        xml: fragment(&node("FlyToCoordinates", &[("coordinates", coord(*c))])),
-                    });
-                }
+                edits.extend(inserts);
                 operation = format!(
                     "Insert {} detour waypoint(s) {} before {p}",
                     corners.len(),
@@ -1080,23 +1068,11 @@ pub fn modify(
                     operation = format!("Raise every flight by {} m", f(raise));
                     rationale = "The drone touched the obstacle it passes over; more height gives clearance".into();
                 } else {
-                    let corners = data(&fnd.description, "waypoints")
-                        .map(|w| tuples(&w))
-                        .unwrap_or_default();
-                    let Some(p) = target.clone() else { continue };
-                    let Some((par, idx)) = parent_and_index(&p) else {
+                    let Some((p, corners, inserts)) = waypoints_before(&fnd.description, &target)
+                    else {
                         continue;
                     };
-                    if corners.is_empty() {
-                        continue;
-                    }
-                    for (i, c) in corners.iter().enumerate() {
-                        edits.push(EditOp::InsertChild {
-                            parent: par.clone(),
-                            index: idx + i,
-                            xml: fragment(&node("FlyToCoordinates", &[("coordinates", coord(*c))])),
-                        });
-                    }
+                    edits.extend(inserts);
                     operation = format!(
                         "Insert waypoints {} with more clearance before {p}",
                         pts_text(&corners)
@@ -1346,6 +1322,33 @@ fn sweep(det: &XmlNode, step: f64) -> XmlNode {
             ],
         )],
     )
+}
+
+/// The `waypoints` a finding's description carries, as `FlyToCoordinates`
+/// inserted in order before the finding's node: (node path, waypoints,
+/// edits). `None` without a node, a parent or any waypoint.
+fn waypoints_before(
+    description: &str,
+    target: &Option<String>,
+) -> Option<(String, Vec<Vec3>, Vec<EditOp>)> {
+    let corners = data(description, "waypoints")
+        .map(|w| tuples(&w))
+        .unwrap_or_default();
+    let p = target.clone()?;
+    let (par, idx) = parent_and_index(&p)?;
+    if corners.is_empty() {
+        return None;
+    }
+    let edits = corners
+        .iter()
+        .enumerate()
+        .map(|(i, c)| EditOp::InsertChild {
+            parent: par.clone(),
+            index: idx + i,
+            xml: fragment(&node("FlyToCoordinates", &[("coordinates", coord(*c))])),
+        })
+        .collect();
+    Some((p, corners, edits))
 }
 
 fn parent_and_index(p: &str) -> Option<(String, usize)> {
