@@ -2,11 +2,10 @@
 //! flying the served simulator (skipped without `.venv-mavlink/` unless
 //! `SRDRONE_REQUIRE_PEERS=1`).
 
-use std::net::UdpSocket;
 use std::process::{Command, Stdio};
 use std::time::{Duration, Instant};
 
-use crate::util::{bin, repo_root};
+use crate::util::{bin, free_udp_port, repo_root, sim_serve};
 
 #[test]
 fn sim_serve_rejects_a_bad_url_with_exit_2() {
@@ -32,11 +31,7 @@ fn sim_serve_rejects_a_bad_url_with_exit_2() {
 
 #[test]
 fn sim_serve_stops_after_its_duration() {
-    let port = UdpSocket::bind("127.0.0.1:0")
-        .unwrap()
-        .local_addr()
-        .unwrap()
-        .port();
+    let port = free_udp_port();
     let out = Command::new(bin())
         .args([
             "sim",
@@ -74,26 +69,8 @@ fn pymavlink_flies_sim_serve() {
         );
         return;
     }
-    let port = UdpSocket::bind("127.0.0.1:0")
-        .unwrap()
-        .local_addr()
-        .unwrap()
-        .port();
     let task = repo_root().join("tasks/t01-forward-then-left.toml");
-    let mut server = Command::new(bin())
-        .args([
-            "sim",
-            "serve",
-            "--mavlink",
-            &format!("udpin:127.0.0.1:{port}"),
-        ])
-        .arg("--task")
-        .arg(&task)
-        .args(["--seed", "2", "--duration", "90", "--quiet"])
-        .stdout(Stdio::null())
-        .stderr(Stdio::null())
-        .spawn()
-        .unwrap();
+    let (mut server, port) = sim_serve(&task, "2", "90");
     std::thread::sleep(Duration::from_millis(500));
     let mut peer = Command::new(&py)
         .arg(repo_root().join("crates/srdrone-mavlink/tests/peers/pymavlink_fly.py"))
@@ -149,25 +126,7 @@ fn exec_over_mavlink_matches_the_direct_verdict() {
         (out.status.code(), v)
     };
     let (direct_code, direct) = exec(None);
-    let port = UdpSocket::bind("127.0.0.1:0")
-        .unwrap()
-        .local_addr()
-        .unwrap()
-        .port();
-    let mut server = Command::new(bin())
-        .args([
-            "sim",
-            "serve",
-            "--mavlink",
-            &format!("udpin:127.0.0.1:{port}"),
-        ])
-        .arg("--task")
-        .arg(&task)
-        .args(["--seed", "1", "--duration", "90", "--quiet"])
-        .stdout(Stdio::null())
-        .stderr(Stdio::null())
-        .spawn()
-        .unwrap();
+    let (mut server, port) = sim_serve(&task, "1", "90");
     std::thread::sleep(Duration::from_millis(300));
     let (mav_code, mav) = exec(Some(format!("mavlink:udpout:127.0.0.1:{port}")));
     let _ = server.kill();

@@ -2,11 +2,11 @@
 //! per-iteration narrative and the HTML report; bad input; and the same
 //! run flown over MAVLink against `srdrone sim serve` on loopback.
 
-use std::net::UdpSocket;
-use std::process::{Command, Stdio};
+use std::path::Path;
+use std::process::Command;
 use std::time::Duration;
 
-use crate::util::{bin, repo_root};
+use crate::util::{bin, repo_root, sim_serve};
 
 fn task(name: &str) -> String {
     repo_root().join("tasks").join(name).display().to_string()
@@ -127,23 +127,7 @@ fn run_over_mavlink_matches_the_simulator_verdict() {
         .output()
         .unwrap();
     let sim_v: serde_json::Value = serde_json::from_slice(&sim.stdout).unwrap();
-    let port = UdpSocket::bind("127.0.0.1:0")
-        .unwrap()
-        .local_addr()
-        .unwrap()
-        .port();
-    let mut server = Command::new(bin())
-        .args([
-            "sim",
-            "serve",
-            "--mavlink",
-            &format!("udpin:127.0.0.1:{port}"),
-        ])
-        .args(["--task", &t, "--seed", "1", "--duration", "120", "--quiet"])
-        .stdout(Stdio::null())
-        .stderr(Stdio::null())
-        .spawn()
-        .unwrap();
+    let (mut server, port) = sim_serve(Path::new(&t), "1", "120");
     // PX4-style OFFBOARD needs the setpoint stream to run a moment first.
     std::thread::sleep(Duration::from_millis(2500));
     let mav = Command::new(bin())

@@ -23,3 +23,38 @@ pub fn srdrone(dir: &std::path::Path, args: &[&str]) -> Output {
 pub fn repo_root() -> PathBuf {
     PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../..")
 }
+
+/// A UDP port on loopback that was free a moment ago.
+pub fn free_udp_port() -> u16 {
+    std::net::UdpSocket::bind("127.0.0.1:0")
+        .expect("bind a loopback UDP socket")
+        .local_addr()
+        .expect("local address")
+        .port()
+}
+
+/// Starts `srdrone sim serve --mavlink udpin:127.0.0.1:PORT --task TASK
+/// --seed SEED --duration S --quiet` on a free port, output discarded.
+/// Returns the server and the port.
+pub fn sim_serve(
+    task: &std::path::Path,
+    seed: &str,
+    duration_s: &str,
+) -> (std::process::Child, u16) {
+    let port = free_udp_port();
+    let server = Command::new(bin())
+        .args([
+            "sim",
+            "serve",
+            "--mavlink",
+            &format!("udpin:127.0.0.1:{port}"),
+        ])
+        .arg("--task")
+        .arg(task)
+        .args(["--seed", seed, "--duration", duration_s, "--quiet"])
+        .stdout(std::process::Stdio::null())
+        .stderr(std::process::Stdio::null())
+        .spawn()
+        .expect("spawn srdrone sim serve");
+    (server, port)
+}
