@@ -70,15 +70,22 @@ pub struct Evidence {
 }
 
 impl Evidence {
-    /// Reads evidence: JSON first (T_sem form), else text.
-    pub fn read(text: &str, json: Option<&Value>) -> Evidence {
+    /// Reads evidence of a flight of `tree_xml`: JSON first (T_sem form),
+    /// else text.
+    pub fn read(text: &str, json: Option<&Value>, tree_xml: &str) -> Evidence {
         if let Some(j) = json {
             let e = Self::from_tsem_json(j, text);
             if !e.steps.is_empty() {
                 return e;
             }
         }
-        Self::from_text(text)
+        Self::from_text_of(text, tree_xml)
+    }
+
+    /// Reads any text form line by line; node IDs are those written in the
+    /// text's own node paths.
+    pub fn from_text(text: &str) -> Evidence {
+        Self::from_text_of(text, "")
     }
 
     /// The T_sem JSON form (`steps` with `path`, `node_id`, `status`,
@@ -253,8 +260,10 @@ impl Evidence {
         out
     }
 
-    /// Reads any text form line by line.
-    pub fn from_text(text: &str) -> Evidence {
+    /// Reads any text form of a flight of `tree_xml` line by line; node IDs
+    /// are the tree's leaves and those written in the text's node paths.
+    pub fn from_text_of(text: &str, tree_xml: &str) -> Evidence {
+        let ids = evidence_node_ids(tree_xml, text);
         let mut out = Evidence::default();
         for (i, raw) in text.lines().enumerate() {
             let l = normalise(raw);
@@ -277,7 +286,7 @@ impl Evidence {
                             && !w.split('/').next().unwrap_or("").contains('['))
                 })
                 .map(|w| w.trim_end_matches([':', '.', ';']).to_string());
-            st.node_id = node_id_in(raw);
+            st.node_id = node_id_in(raw, &ids);
             st.pos = last_nwu(&l).or_else(|| table_pos(&l));
             if has_any(
                 &l,
@@ -452,38 +461,56 @@ fn detection_from_words(t: &str) -> (String, Option<Vec3>) {
     (class, pos)
 }
 
-fn node_id_in(raw: &str) -> Option<String> {
-    const IDS: [&str; 20] = [
-        "TakeOff",
-        "Land",
-        "FlyToCoordinates",
-        "MoveForward",
-        "MoveBack",
-        "MoveLeft",
-        "MoveRight",
-        "MoveUp",
-        "MoveDown",
-        "TurnLeft",
-        "TurnRight",
-        "SetYawAngle",
-        "ForwardDetectFrame",
-        "ForwardDetectBalloon",
-        "ForwardDetect2D",
-        "DownDetect2D",
-        "HLand",
-        "SendVelocity",
-        "Sleep",
-        "FindFrame",
-    ];
-    // Longest match first (Land vs HLand).
-    let mut best: Option<(usize, &str)> = None;
-    for id in IDS {
-        if let Some(i) = raw.find(id) {
-            let before_ok = i == 0 || !raw.as_bytes()[i - 1].is_ascii_alphanumeric();
-            if before_ok && best.is_none_or(|(bi, bid)| i < bi || (i == bi && id.len() > bid.len()))
-            {
-                best = Some((i, id));
+/// The node IDs the evidence can name: the leaves of the flown tree, and the
+/// last segment of every node path written in the evidence itself
+/// (`MainTree/Sequence[0]/TakeOff[0]` names `TakeOff`). The judge knows no
+/// node library of its own: whatever the profile's manifest allowed in the
+/// tree is what it looks for.
+pub fn evidence_node_ids(tree_xml: &str, text: &str) -> Vec<String> {
+    let mut ids: Vec<String> = Vec::new();
+    if let Ok(doc) = srdrone_bt::parse::parse_str(tree_xml) {
+        for (_, n) in srdrone_bt::edit::node_paths_with_nodes(&doc) {
+            if n.children.is_empty() && n.id != "SubTree" {
+                ids.push(n.id.clone());
             }
+        }
+    }
+    for w in text.split(|c: char| c.is_whitespace() || c == '(' || c == ')' || c == ',') {
+        if !w.contains('/') {
+            continue;
+        }
+        let last = w
+            .trim_end_matches([':', '.', ';'])
+            .rsplit('/')
+            .next()
+            .unwrap_or("");
+        let id = last.split('[').next().unwrap_or("");
+        if id.len() > 1 && id.chars().all(|c| c.is_ascii_alphanumeric() || c == '_') {
+            ids.push(id.to_string());
+        }
+    }
+    ids.sort();
+    ids.dedup();
+    ids
+}
+
+fn node_id_in(raw: &str, ids: &[String]) -> Option<String> {
+    // Earliest match; at the same place the longest (Land vs HLand).
+    let mut best: Option<(usize, &str)> = None;
+    for id in ids {
+        let mut from = 0;
+        while let Some(off) = raw[from..].find(id.as_str()) {
+            let i = from + off;
+            let end = i + id.len();
+            let before_ok = i == 0 || !raw.as_bytes()[i - 1].is_ascii_alphanumeric();
+            let after_ok = end == raw.len() || !raw.as_bytes()[end].is_ascii_alphanumeric();
+            if before_ok && after_ok {
+                if best.is_none_or(|(bi, bid)| i < bi || (i == bi && id.len() > bid.len())) {
+                    best = Some((i, id));
+                }
+                break;
+            }
+            from = i + 1;
         }
     }
     best.map(|(_, id)| id.to_string())
@@ -2027,7 +2054,7 @@ mod tests {
              "observations": [{"camera": "forward", "class_name": "balloon", "position": {"x": -2.0, "y": 3.0, "z": 1.0}, "score": 0.9}]}
         ]});
         let text = "i node status\n1 MainTree/Sequence[0]/TakeOff[0] success\n2 MainTree/Sequence[0]/ForwardDetectBalloon[1] success\n";
-        let e = Evidence::read(text, Some(&j));
+        let e = Evidence::read(text, Some(&j), "");
         assert_eq!(e.steps.len(), 2);
         assert_eq!(e.steps[1].line, 3);
         let jd = judge(
@@ -2049,7 +2076,7 @@ mod tests {
              "events": [{"t_us": 1, "kind": "frame_crossing", "text": "crossing the plane of square frame frame-1 OUTSIDE its opening at NWU(1.00, 0.62, 1.20) at 8.1 s"}],
              "detections": [{"object": "frame#1", "class_name": "frame", "position": {"x": 1.0, "y": 0.1, "z": 1.2}, "camera": "forward", "new": true, "sightings": 1, "uncertainty_m": 0.1}]}
         ], "lines": [{"n": 3, "path": "MainTree/Sequence[0]/MoveForward[3]", "t_start_us": 0, "t_end_us": 1, "text": "During …"}]});
-        let e = Evidence::read("3. During …\n", Some(&j));
+        let e = Evidence::read("3. During …\n", Some(&j), "");
         let jd = judge(
             EvidenceKind::Continuous,
             "Cross through the square frame",

@@ -137,7 +137,7 @@ impl Reasoner for OfflineReasoner {
     }
 
     fn judge(&self, req: &JudgeRequest) -> Result<Answered<Verdict>, ReasonerError> {
-        let ev = Evidence::read(&req.evidence, req.evidence_json.as_ref());
+        let ev = Evidence::read(&req.evidence, req.evidence_json.as_ref(), &req.tree_xml);
         let j = judge(
             kind(req.evaluator),
             &req.instruction,

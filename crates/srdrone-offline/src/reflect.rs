@@ -174,7 +174,7 @@ pub fn analyze(
     }
     let doc = doc_of(tree_xml)?;
     let k = SceneKnowledge::from_briefing_text(briefing);
-    let mut ev = Evidence::from_text(evidence_text);
+    let mut ev = Evidence::from_text_of(evidence_text, tree_xml);
     route::assign_paths(&doc, &mut ev);
     // The cause: the verdict's own code, else re-judge, else the words.
     let cause = verdict
