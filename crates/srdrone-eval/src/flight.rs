@@ -23,12 +23,15 @@ pub struct Sample {
     pub airborne: bool,
     /// Landed state as reported.
     pub landed: LandedState,
+    /// `p` is ground truth (the simulator), not an estimate.
+    pub truth: bool,
 }
 
 impl Sample {
     /// Converts a telemetry sample; `use_truth` picks the true position
     /// when the sample has one.
     pub fn from_telemetry(t: &TelemetrySample, use_truth: bool) -> Self {
+        let truth = use_truth && t.truth.is_some();
         let p = if use_truth {
             t.truth.unwrap_or(t.position)
         } else {
@@ -46,6 +49,7 @@ impl Sample {
             v: t.velocity,
             airborne,
             landed: t.landed,
+            truth,
         }
     }
 }

@@ -6,6 +6,12 @@ use srdrone_msg::EventKind;
 use super::{Criterion, CriterionResult, OracleContext};
 use crate::geom::{fmt_nwu, fmt_t};
 
+/// How far below the floor an airborne position *estimate* (no ground
+/// truth, as from a real vehicle) may read before it counts as leaving the
+/// room, m: an EKF's height and an autopilot's landed state disagree by
+/// this much around takeoff and touchdown.
+pub const FLOOR_ESTIMATE_TOLERANCE_M: f64 = 0.15;
+
 /// No collision event and no crash.
 #[derive(Debug, Clone, Copy, Default)]
 pub struct NoCollision;
@@ -82,9 +88,19 @@ impl Criterion for InsideGeofence {
                 || p.y > room.max.y + tol
                 || p.z > room.max.z + tol
                 // On the ground an estimate a few cm below the floor is
-                // localisation noise (a real vehicle's log has no truth);
-                // hitting the floor in flight is a collision event.
-                || (s.airborne && p.z < room.min.z - tol);
+                // localisation noise, and so it is in the air, where an
+                // autopilot's landed state lags its position (a real
+                // vehicle's log has no truth): estimates get
+                // [`FLOOR_ESTIMATE_TOLERANCE_M`]. Hitting the floor in flight
+                // is a collision event.
+                || (s.airborne
+                    && p.z
+                        < room.min.z
+                            - if s.truth {
+                                tol
+                            } else {
+                                tol.max(FLOOR_ESTIMATE_TOLERANCE_M)
+                            });
             if out {
                 return CriterionResult::fail(
                     "inside_geofence",
@@ -153,6 +169,38 @@ mod tests {
             "{}",
             r.reason
         );
+    }
+
+    /// A real vehicle's estimate (no truth) dips a few cm below the floor
+    /// around takeoff and touchdown, whatever its landed state says: noise,
+    /// not a breach. Well below the floor in the air is one, and so is any
+    /// true position below the floor.
+    #[test]
+    fn estimate_below_the_floor_is_noise_up_to_a_margin() {
+        use srdrone_msg::LandedState;
+        let t = task(vec![]);
+        let dip = |l: &mut srdrone_msg::FlightLog, t_us: u64, z: f64, truth: bool| {
+            push(l, t_us, Vec3::new(0.0, 0.0, z), 0.0, Vec3::ZERO);
+            let s = l.telemetry.last_mut().unwrap();
+            if !truth {
+                s.truth = None;
+            }
+            s.landed = LandedState::InAir;
+        };
+        let mut l = log(vec![]);
+        fly(&mut l, &[[0.0, 0.0, 0.0], [0.0, 0.0, 1.0]], 1.0);
+        dip(&mut l, 2_000_000, -0.09, false);
+        let ctx = OracleContext::new(&t, &l, OracleParams::default());
+        let r = InsideGeofence.check(&ctx);
+        assert!(r.passed, "{}", r.reason);
+        dip(&mut l, 2_020_000, -0.3, false);
+        let ctx = OracleContext::new(&t, &l, OracleParams::default());
+        assert!(!InsideGeofence.check(&ctx).passed);
+        let mut l = log(vec![]);
+        fly(&mut l, &[[0.0, 0.0, 0.0], [0.0, 0.0, 1.0]], 1.0);
+        dip(&mut l, 2_000_000, -0.09, true);
+        let ctx = OracleContext::new(&t, &l, OracleParams::default());
+        assert!(!InsideGeofence.check(&ctx).passed, "truth has no margin");
     }
 
     #[test]
