@@ -22,6 +22,10 @@ pub const TAKEOFF_TARGET: &str = "takeoff_target";
 pub const TEMP_REJECT_ATTEMPTS: u32 = 6;
 /// Vehicle time between those sends, µs.
 pub const TEMP_REJECT_DELAY_US: u64 = 500_000;
+/// Times the node arms again when the vehicle disarms on the ground before
+/// it has climbed (an autopilot's auto-disarm, PX4's `COM_DISARM_PRFLT`,
+/// firing between the arming and the climb).
+pub const REARM_ATTEMPTS: u32 = 2;
 
 /// True for a refusal worth retrying (MAVLink `MAV_RESULT_TEMPORARILY_REJECTED`).
 pub fn is_temporary_rejection(reason: &str) -> bool {
@@ -93,6 +97,12 @@ pub struct TakeOff {
     attempts: u32,
     /// Vehicle time of its first send, µs.
     first_sent_us: u64,
+    /// Arming again after a disarm on the ground.
+    rearms: u32,
+    /// The vehicle has reported itself armed since the last arming (a
+    /// MAVLink vehicle's armed flag comes with the next heartbeat, after
+    /// the command's acknowledgement).
+    seen_armed: bool,
 }
 
 impl Default for TakeOff {
@@ -102,6 +112,8 @@ impl Default for TakeOff {
             goal: MotionGoal::new(srdrone_msg::Vec3::ZERO, 0.0),
             attempts: 0,
             first_sent_us: 0,
+            rearms: 0,
+            seen_armed: false,
         }
     }
 }
@@ -179,11 +191,30 @@ impl TakeOff {
                     self.send(act, cmd);
                 }
                 Phase::Climb => {
+                    let st = d.vehicle.borrow().status();
+                    if st.armed {
+                        self.seen_armed = true;
+                    } else if self.seen_armed {
+                        if st.landed != LandedState::InAir && self.rearms < REARM_ATTEMPTS {
+                            self.seen_armed = false;
+                            self.rearms += 1;
+                            act.note("rearms", self.rearms.to_string());
+                            self.send_first(act, Cmd::Arm);
+                            continue;
+                        }
+                        return Step::Fail(
+                            "disarmed",
+                            format!(
+                                "the vehicle disarmed during the takeoff ({} re-arms tried)",
+                                self.rearms
+                            ),
+                        );
+                    }
                     return if self.goal.reached(d) {
                         Step::Success
                     } else {
                         Step::Running
-                    }
+                    };
                 }
             }
         }
@@ -203,6 +234,8 @@ impl DroneAction for TakeOff {
             }
             self.phase = Phase::Climb;
         } else {
+            self.rearms = 0;
+            self.seen_armed = false;
             // Check the envelope before arming.
             let from = d.position();
             if let Err(v) =
@@ -251,6 +284,11 @@ mod tests {
         refused: BTreeSet<u64>,
         next: u64,
         offboard_requests: Rc<RefCell<Vec<u64>>>,
+        /// Disarm shortly after this many accepted OFFBOARD requests, like
+        /// an auto-disarm firing between arming and the climb.
+        disarm_after_offboard: u32,
+        /// Steps until that disarm.
+        disarm_in: Option<u32>,
     }
 
     impl Vehicle for Grudging {
@@ -279,6 +317,10 @@ mod tests {
                     self.refused.insert(self.next);
                     return CommandTicket(self.next);
                 }
+                if self.disarm_after_offboard > 0 {
+                    self.disarm_after_offboard -= 1;
+                    self.disarm_in = Some(3);
+                }
             }
             self.sim.send_command(cmd)
         }
@@ -297,6 +339,14 @@ mod tests {
             self.sim.latest_detections(camera)
         }
         fn spin(&mut self, dt_us: u64) -> Result<(), VehicleError> {
+            match self.disarm_in {
+                Some(0) => {
+                    self.disarm_in = None;
+                    self.sim.send_command(VehicleCommand::Disarm);
+                }
+                Some(n) => self.disarm_in = Some(n - 1),
+                None => {}
+            }
             self.sim.spin(dt_us)
         }
         fn drain_events(&mut self) -> Vec<FlightEvent> {
@@ -313,6 +363,10 @@ mod tests {
     /// Flies TakeOff + Land in T01's room; returns the log and the vehicle
     /// times of the OFFBOARD requests.
     fn fly_grudging(reject: u32, answer: &str) -> (FlightLog, Vec<u64>) {
+        fly_grudging_disarming(reject, answer, 0)
+    }
+
+    fn fly_grudging_disarming(reject: u32, answer: &str, disarms: u32) -> (FlightLog, Vec<u64>) {
         let root = PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../..");
         let task = srdrone_eval::load_task(root.join("tasks/t01-forward-then-left.toml")).unwrap();
         let profile = Profile::resolve(&task.profile, Some(&root.join("profiles"))).unwrap();
@@ -334,6 +388,8 @@ mod tests {
             refused: BTreeSet::new(),
             next: 1 << 40,
             offboard_requests: requests.clone(),
+            disarm_after_offboard: disarms,
+            disarm_in: None,
         };
         let header = FlightHeader {
             schema_version: 0,
@@ -412,5 +468,29 @@ mod tests {
             "switch to offboard refused by the vehicle: DENIED"
         );
         assert_eq!(times.len(), 1);
+    }
+
+    #[test]
+    fn a_disarm_on_the_ground_before_the_climb_is_armed_again() {
+        let (log, times) = fly_grudging_disarming(0, "", 1);
+        let t = &log.actions[0];
+        assert_eq!(t.status, ActionStatus::Success, "{:?}", t.failure);
+        assert_eq!(t.ports.get("rearms").map(String::as_str), Some("1"));
+        assert_eq!(times.len(), 2, "offboard again after the re-arm");
+        assert!(t.pose.position.z > 0.8, "{:?}", t.pose);
+    }
+
+    #[test]
+    fn a_vehicle_that_keeps_disarming_fails_the_takeoff_with_the_reason() {
+        let (log, _) = fly_grudging_disarming(0, "", 100);
+        let f = log.actions[0].failure.as_ref().unwrap();
+        assert_eq!(f.code, "disarmed");
+        assert_eq!(
+            f.reason,
+            format!(
+                "the vehicle disarmed during the takeoff ({} re-arms tried)",
+                super::REARM_ATTEMPTS
+            )
+        );
     }
 }
