@@ -49,6 +49,7 @@ pub mod drone;
 pub mod envelope;
 pub mod error;
 pub mod exec;
+pub mod homing;
 pub mod nodes;
 pub mod profile;
 pub mod recorder;
