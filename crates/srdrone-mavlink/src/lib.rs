@@ -35,5 +35,5 @@ mod vehicle;
 
 pub use error::MavlinkError;
 pub use link::{Link, LinkUrl, Msg, Received};
-pub use server::{MavlinkServer, ServeOptions, ServeReport};
+pub use server::{MavlinkServer, ResetFn, ServeOptions, ServeReport, SIM_RESET_COMMAND};
 pub use vehicle::{connect, trapezoid_step, Autopilot, ConnectOptions, LinkStats, MavlinkVehicle};

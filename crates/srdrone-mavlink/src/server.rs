@@ -11,6 +11,13 @@
 //! stream; the vehicle falls back to Hold when the stream stops for
 //! [`ServeOptions::offboard_loss`]), and LOCAL_POSITION_NED, ATTITUDE,
 //! EXTENDED_SYS_STATE, SYS_STATUS and STATUSTEXT telemetry.
+//!
+//! A server made [`MavlinkServer::with_reset`] also takes
+//! [`SIM_RESET_COMMAND`] (`MAV_CMD_USER_1`, a command id MAVLink leaves to
+//! its users): while disarmed (or crashed) the vehicle and its world are
+//! built again at the start, like a simulator's "reset world". The
+//! refinement loop uses it between iterations (`srdrone run --reset sim`);
+//! a real autopilot answers UNSUPPORTED.
 
 use std::collections::VecDeque;
 use std::sync::atomic::{AtomicBool, Ordering};
@@ -88,6 +95,13 @@ pub struct ServeReport {
     pub crashed: bool,
 }
 
+/// The command that resets a served simulator to its start:
+/// `MAV_CMD_USER_1` (31010), all parameters zero.
+pub const SIM_RESET_COMMAND: mav::MavCmd = mav::MavCmd::MAV_CMD_USER_1;
+
+/// Builds the served vehicle afresh (see [`MavlinkServer::with_reset`]).
+pub type ResetFn<V> = Box<dyn FnMut() -> Result<V, String> + Send>;
+
 struct AckWait {
     ticket: CommandTicket,
     cmd: mav::MavCmd,
@@ -107,6 +121,7 @@ pub struct MavlinkServer<V: Vehicle> {
     started: Instant,
     crashed: Option<String>,
     refuse_offboard_left: u32,
+    reset: Option<ResetFn<V>>,
 }
 
 impl<V: Vehicle> MavlinkServer<V> {
@@ -135,8 +150,49 @@ impl<V: Vehicle> MavlinkServer<V> {
             started: Instant::now(),
             crashed: None,
             refuse_offboard_left: opts.refuse_offboard,
+            reset: None,
             opts,
         })
+    }
+
+    /// Accepts [`SIM_RESET_COMMAND`]: `rebuild` makes the vehicle (and its
+    /// world) again at the start.
+    pub fn with_reset(mut self, rebuild: ResetFn<V>) -> Self {
+        self.reset = Some(rebuild);
+        self
+    }
+
+    /// Answers [`SIM_RESET_COMMAND`].
+    fn reset_vehicle(&mut self, cmd: mav::MavCmd, from: (u8, u8)) {
+        use mav::MavResult::*;
+        let armed = self.vehicle.status().armed;
+        let Some(rebuild) = self.reset.as_mut() else {
+            self.log("reset requested, but this vehicle cannot be reset: UNSUPPORTED");
+            return self.ack(cmd, MAV_RESULT_UNSUPPORTED, from);
+        };
+        if armed && self.crashed.is_none() {
+            self.log("reset refused while armed: DENIED");
+            self.status_text(
+                mav::MavSeverity::MAV_SEVERITY_WARNING,
+                "reset refused: armed",
+            );
+            return self.ack(cmd, MAV_RESULT_DENIED, from);
+        }
+        match rebuild() {
+            Ok(v) => {
+                self.vehicle = v;
+                self.crashed = None;
+                self.setpoint_times.clear();
+                self.waits.clear();
+                self.log("vehicle and world reset to the start");
+                self.status_text(mav::MavSeverity::MAV_SEVERITY_INFO, "reset to the start");
+                self.ack(cmd, MAV_RESULT_ACCEPTED, from);
+            }
+            Err(why) => {
+                self.log(&format!("reset failed: {why}"));
+                self.ack(cmd, MAV_RESULT_FAILED, from);
+            }
+        }
     }
 
     /// The served vehicle.
@@ -595,6 +651,7 @@ impl<V: Vehicle> MavlinkServer<V> {
                 self.set_mode(custom, Some(from));
             }
             MAV_CMD_NAV_LAND => self.vehicle_command(VehicleCommand::Land, c.command, from),
+            SIM_RESET_COMMAND => self.reset_vehicle(c.command, from),
             MAV_CMD_NAV_TAKEOFF => {
                 let alt = if c.param7.is_finite() && c.param7 > 0.0 {
                     c.param7 as f64

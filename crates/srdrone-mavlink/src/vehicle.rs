@@ -394,6 +394,34 @@ impl MavlinkVehicle {
         self.lock().custom_mode
     }
 
+    /// Asks a served simulator to rebuild the vehicle and its world at the
+    /// start ([`crate::SIM_RESET_COMMAND`], acked like any command; poll
+    /// the ticket). A real autopilot answers UNSUPPORTED; `srdrone sim
+    /// serve` DENIES it while the vehicle is armed.
+    pub fn request_sim_reset(&mut self) -> CommandTicket {
+        let mut s = self.lock();
+        if !s.link_ok {
+            let id = s.next_ticket;
+            s.next_ticket += 1;
+            s.commands.insert(
+                id,
+                CommandState::Rejected {
+                    reason: "link to the vehicle is down".into(),
+                },
+            );
+            return CommandTicket(id);
+        }
+        s.setpoint = None;
+        s.ref_pos = None;
+        s.ref_yaw = None;
+        CommandTicket(self.queue(
+            &mut s,
+            "reset simulation",
+            crate::SIM_RESET_COMMAND,
+            [0.0; 7],
+        ))
+    }
+
     fn shutdown(&mut self) {
         self.stop.store(true, Ordering::SeqCst);
         if let Some(h) = self.io.take() {

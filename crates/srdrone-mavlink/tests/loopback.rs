@@ -111,6 +111,69 @@ fn flies_the_simulator_over_udp() {
     assert!(!report.crashed);
 }
 
+/// `srdrone run --reset sim`'s request: refused while armed, then the
+/// vehicle and world are built again at the start; a server without a
+/// reset (a real autopilot) answers UNSUPPORTED.
+#[test]
+fn a_served_simulator_resets_to_the_start_only_while_disarmed() {
+    let quiet = || ServeOptions {
+        log: false,
+        ..Default::default()
+    };
+    let served = common::serve_resettable(
+        common::empty_sim(),
+        quiet(),
+        Some(Box::new(|| Ok(common::empty_sim()))),
+    );
+    let mut v = connect(&format!("udpout:127.0.0.1:{}", served.port), opts()).unwrap();
+    let t = v.send_command(VehicleCommand::Arm);
+    assert_eq!(wait_cmd(&mut v, t, 5.0), CommandState::Accepted);
+    let t = v.send_command(VehicleCommand::Takeoff { altitude_m: 1.0 });
+    assert_eq!(wait_cmd(&mut v, t, 5.0), CommandState::Accepted);
+    v.set_setpoint(TrajectorySetpoint {
+        position: Some(Vec3::new(1.0, 0.5, 1.0)),
+        yaw: Some(0.0),
+        ..Default::default()
+    });
+    assert!(spin_until(&mut v, 20.0, |v| (v.local_position().position
+        - Vec3::new(1.0, 0.5, 1.0))
+    .norm()
+        < 0.2));
+    let t = v.request_sim_reset();
+    assert_eq!(
+        wait_cmd(&mut v, t, 5.0),
+        CommandState::Rejected {
+            reason: "DENIED".into()
+        }
+    );
+    let t = v.send_command(VehicleCommand::Land);
+    assert_eq!(wait_cmd(&mut v, t, 5.0), CommandState::Accepted);
+    assert!(spin_until(&mut v, 20.0, |v| v.status().landed == LandedState::OnGround));
+    let t = v.send_command(VehicleCommand::Disarm);
+    assert_eq!(wait_cmd(&mut v, t, 5.0), CommandState::Accepted);
+    assert!(spin_until(&mut v, 3.0, |v| !v.status().armed));
+    assert!(v.local_position().position.x > 0.7);
+    let t = v.request_sim_reset();
+    assert_eq!(wait_cmd(&mut v, t, 5.0), CommandState::Accepted);
+    assert!(
+        spin_until(&mut v, 3.0, |v| v.local_position().position.norm() < 0.1),
+        "after the reset: {:?}",
+        v.local_position()
+    );
+    drop(v);
+    served.stop();
+
+    let plain = common::serve_with(common::empty_sim(), quiet());
+    let mut v = connect(&format!("udpout:127.0.0.1:{}", plain.port), opts()).unwrap();
+    let t = v.request_sim_reset();
+    assert_eq!(
+        wait_cmd(&mut v, t, 5.0),
+        CommandState::Rejected {
+            reason: "UNSUPPORTED".into()
+        }
+    );
+}
+
 /// A fake PX4 that heartbeats and reports a position but never answers commands.
 struct FakePx4 {
     link: Link,

@@ -64,6 +64,16 @@ pub fn serve(sim: SimVehicle, speed: f64) -> Served {
 
 /// Serves `sim` on `udpin:127.0.0.1:PORT` with `opts`.
 pub fn serve_with(sim: SimVehicle, opts: ServeOptions) -> Served {
+    serve_resettable(sim, opts, None)
+}
+
+/// Serves `sim` on `udpin:127.0.0.1:PORT` with `opts`, taking reset
+/// requests when `reset` builds the vehicle again.
+pub fn serve_resettable(
+    sim: SimVehicle,
+    opts: ServeOptions,
+    reset: Option<srdrone_mavlink::ResetFn<SimVehicle>>,
+) -> Served {
     let port = free_port();
     let stop = Arc::new(AtomicBool::new(false));
     let s2 = stop.clone();
@@ -71,6 +81,9 @@ pub fn serve_with(sim: SimVehicle, opts: ServeOptions) -> Served {
     let (tx, rx) = std::sync::mpsc::channel();
     let handle = std::thread::spawn(move || {
         let mut server = MavlinkServer::new(&url, sim, opts).unwrap();
+        if let Some(r) = reset {
+            server = server.with_reset(r);
+        }
         tx.send(()).unwrap();
         server.run(&s2).unwrap()
     });
