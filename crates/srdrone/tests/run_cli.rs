@@ -158,3 +158,73 @@ fn run_over_mavlink_matches_the_simulator_verdict() {
     );
     assert_eq!(mav_v["success"], sim_v["success"]);
 }
+
+/// The loop over MAVLink across iterations: a flawed plan fails, is
+/// repaired and flies again, after the vehicle is brought back to the start
+/// by retracing its path (`--reset fly`) or by resetting the served
+/// simulator (`--reset sim`). Both get the simulator run's verdicts,
+/// iteration by iteration. The two runs fly at once on two ports.
+#[test]
+fn run_over_mavlink_brings_the_vehicle_back_between_iterations() {
+    let t = task("t01-forward-then-left.toml");
+    let plan = repo_root().join("tasks/plans/t01-flaw-wrong-direction.xml");
+    let args = |c: &mut Command| {
+        c.args(["run", "--task", &t, "--llm", "offline", "--no-experience"])
+            .args(["--seed", "1", "--iterations", "2", "--json"])
+            .arg("--plan")
+            .arg(&plan);
+    };
+    let mut sim = Command::new(bin());
+    args(&mut sim);
+    let sim = sim.output().unwrap();
+    let sim_v: serde_json::Value = serde_json::from_slice(&sim.stdout).unwrap();
+    assert_eq!(sim_v["oracle"], serde_json::json!([false, true]), "{sim_v}");
+    let runs: Vec<_> = ["fly", "sim"]
+        .into_iter()
+        .map(|reset| {
+            let (server, port) = sim_serve(Path::new(&t), "1", "200");
+            let mut c = Command::new(bin());
+            args(&mut c);
+            c.args(["--reset", reset])
+                .arg("--vehicle")
+                .arg(format!("mavlink:udpout:127.0.0.1:{port}"));
+            std::thread::spawn(move || {
+                let mut server = server;
+                std::thread::sleep(Duration::from_millis(2500));
+                let out = c.output().unwrap();
+                let _ = server.kill();
+                let _ = server.wait();
+                (reset, out)
+            })
+        })
+        .collect();
+    for h in runs {
+        let (reset, out) = h.join().unwrap();
+        let stderr = String::from_utf8_lossy(&out.stderr);
+        let v: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap_or_else(|e| {
+            panic!(
+                "--reset {reset}: {e}: {}\n{stderr}",
+                String::from_utf8_lossy(&out.stdout)
+            )
+        });
+        assert_eq!(
+            v["oracle"], sim_v["oracle"],
+            "--reset {reset}: {v}\n{stderr}"
+        );
+        assert_eq!(
+            v["judged"], sim_v["judged"],
+            "--reset {reset}: {v}\n{stderr}"
+        );
+        assert_eq!(
+            v["stop"], "judged_success",
+            "--reset {reset}: {v}\n{stderr}"
+        );
+        assert_eq!(out.status.code(), Some(0), "--reset {reset}: {stderr}");
+        if reset == "fly" {
+            assert!(
+                stderr.contains("flew back to the start along the last flight's path"),
+                "{stderr}"
+            );
+        }
+    }
+}

@@ -130,11 +130,28 @@ pub fn fly_mavlink(
     )
 }
 
+/// How the loop brings a MAVLink vehicle back to the task's start before
+/// every flight after the first (`srdrone run --reset`).
+#[derive(clap::ValueEnum, Clone, Copy, Debug, PartialEq, Eq, Default)]
+pub enum ResetMode {
+    /// Fly back along the path the last flight flew, reversed (SmartRTL
+    /// style; `srdrone_drone::homing`), then land facing the start heading.
+    #[default]
+    Fly,
+    /// Ask the simulator behind `srdrone sim serve` to rebuild the vehicle
+    /// and its world at the start (works after a crash too).
+    Sim,
+    /// Wait for a person to put the vehicle back and press Enter.
+    Manual,
+    /// Nothing: the next flight starts where the last one ended.
+    None,
+}
+
 /// A MAVLink vehicle as the loop's executor: every iteration connects to
 /// `url` and flies the plan with the same validation, envelope and
 /// recorder as the simulator path (the task's world for the seed is only
-/// recorded for the oracle). Between iterations the vehicle must be back at
-/// the task's start (the loop does not move it there).
+/// recorded for the oracle). Before every flight after the first the
+/// vehicle is brought back to the task's start as [`ResetMode`] says.
 pub struct MavlinkExecutor {
     /// The task.
     pub task: Task,
@@ -144,11 +161,21 @@ pub struct MavlinkExecutor {
     pub opts: ExecOptions,
     /// The resolved profile.
     pub profile: Profile,
+    /// How to get back to the start between flights.
+    pub reset: ResetMode,
+    /// The positions of the last flight (what `ResetMode::Fly` retraces).
+    last_path: Option<Vec<srdrone_msg::Vec3>>,
 }
 
 impl MavlinkExecutor {
     /// An executor for `task` on the vehicle at `url`.
-    pub fn new(task: Task, url: &str, seed: u64, envelope: EnvelopeMode) -> anyhow::Result<Self> {
+    pub fn new(
+        task: Task,
+        url: &str,
+        seed: u64,
+        envelope: EnvelopeMode,
+        reset: ResetMode,
+    ) -> anyhow::Result<Self> {
         let profile = profile_of(&task)?;
         Ok(MavlinkExecutor {
             task,
@@ -161,23 +188,186 @@ impl MavlinkExecutor {
                 ..ExecOptions::default()
             },
             profile,
+            reset,
+            last_path: None,
         })
+    }
+
+    fn connect(&self) -> Result<srdrone_mavlink::MavlinkVehicle, String> {
+        srdrone_mavlink::connect(&self.url, srdrone_mavlink::ConnectOptions::default())
+            .map_err(|e| format!("connecting to mavlink:{}: {e}", self.url))
+    }
+
+    /// Brings the vehicle back to the start before the next flight.
+    fn back_to_start(&mut self, iteration: u32) -> Result<(), String> {
+        use srdrone_msg::Vehicle;
+        let start = self.task.start;
+        match self.reset {
+            ResetMode::None => Ok(()),
+            ResetMode::Manual => {
+                // Nobody touches an armed drone.
+                let mut v = self.connect()?;
+                disarm_on_the_ground(&mut v).map_err(|e| format!("--reset manual: {e}"))?;
+                drop(v);
+                eprintln!(
+                    "srdrone run: iteration {iteration}: put the vehicle back at the start \
+                     (NWU {:.2}, {:.2}, facing {:.0}°), disarmed, then press Enter",
+                    start.position.x, start.position.y, start.yaw_deg
+                );
+                let mut line = String::new();
+                match std::io::stdin().read_line(&mut line) {
+                    Ok(0) | Err(_) => Err("--reset manual: no answer on stdin (closed); \
+                                           use --reset fly or --reset sim when nobody is there"
+                        .into()),
+                    Ok(_) => Ok(()),
+                }
+            }
+            ResetMode::Sim => {
+                let mut v = self.connect()?;
+                if !v.status().crashed {
+                    disarm_on_the_ground(&mut v).map_err(|e| format!("--reset sim: {e}"))?;
+                }
+                let t = v.request_sim_reset();
+                let deadline = std::time::Instant::now() + std::time::Duration::from_secs(5);
+                loop {
+                    match v.poll_command(t) {
+                        srdrone_msg::CommandState::Accepted => break,
+                        srdrone_msg::CommandState::Rejected { reason } => {
+                            return Err(format!(
+                                "--reset sim: the vehicle refused the reset ({reason}); \
+                                 only `srdrone sim serve` resets, and only while disarmed"
+                            ))
+                        }
+                        _ if std::time::Instant::now() > deadline => {
+                            return Err("--reset sim: no answer to the reset in 5 s".into())
+                        }
+                        _ => v.spin(20_000).map_err(|e| format!("--reset sim: {e}"))?,
+                    }
+                }
+                Ok(())
+            }
+            ResetMode::Fly => {
+                let v = self.connect()?;
+                let st = v.status();
+                if st.crashed {
+                    return Err(
+                        "--reset fly: the vehicle reports a crash; put it back by hand \
+                                (--reset manual) or reset the simulator (--reset sim)"
+                            .into(),
+                    );
+                }
+                let here = v.local_position().position;
+                let yaw = v.attitude().yaw.to_degrees();
+                let flown = self.last_path.clone().unwrap_or_default();
+                let Some(plan) = srdrone_drone::homing::return_plan(&flown, here, yaw, &start)
+                else {
+                    return Ok(());
+                };
+                use std::cell::RefCell;
+                use std::rc::Rc;
+                let mut world = srdrone_sim::instantiate(&self.task, self.opts.seed)
+                    .map_err(|e| format!("task world: {e}"))?;
+                world.room = self.task.room;
+                let radius = self.profile.sim_params().radius_m;
+                let vehicle: Rc<RefCell<dyn srdrone_msg::Vehicle>> = Rc::new(RefCell::new(v));
+                let log = srdrone_drone::fly_vehicle(
+                    vehicle.clone(),
+                    &plan,
+                    srdrone_drone::VehicleFlight::for_task(
+                        &self.task,
+                        self.profile.clone(),
+                        &self.opts,
+                        world,
+                        radius,
+                    ),
+                )
+                .map_err(|e| format!("--reset fly: flying back to the start: {e}"))?;
+                let end = log.end.as_ref();
+                let v = vehicle.borrow();
+                let (p, yaw) = (v.local_position().position, v.attitude().yaw.to_degrees());
+                if end.is_none_or(|e| e.tree_status != "SUCCESS")
+                    || !srdrone_drone::homing::at_start(p, yaw, &start)
+                {
+                    let why = log
+                        .actions
+                        .iter()
+                        .find_map(|a| {
+                            a.failure
+                                .as_ref()
+                                .map(|f| format!("{} failed: {}", a.node_id, f.reason))
+                        })
+                        .or_else(|| end.map(|e| e.reason.clone()))
+                        .unwrap_or_else(|| "flight cut short".into());
+                    return Err(format!(
+                        "--reset fly: the way back to the start did not get there \
+                         ({why}; now at NWU {:.2}, {:.2} facing {:.0}°)",
+                        p.x, p.y, yaw
+                    ));
+                }
+                eprintln!(
+                    "srdrone run: iteration {iteration}: flew back to the start along the last \
+                     flight's path ({} waypoints)",
+                    plan.matches("<FlyToCoordinates").count()
+                );
+                Ok(())
+            }
+        }
+    }
+}
+
+/// Disarms a vehicle that has landed (it may still be armed: autopilots
+/// disarm by themselves only after a while); an error if it is flying or
+/// refuses.
+fn disarm_on_the_ground(v: &mut srdrone_mavlink::MavlinkVehicle) -> Result<(), String> {
+    use srdrone_msg::{CommandState, LandedState, Vehicle, VehicleCommand};
+    use std::time::{Duration, Instant};
+    let st = v.status();
+    if !st.armed {
+        return Ok(());
+    }
+    if matches!(st.landed, LandedState::InAir | LandedState::TakingOff) {
+        return Err(format!(
+            "the vehicle is still flying ({:?}); land it first",
+            st.landed
+        ));
+    }
+    let t = v.send_command(VehicleCommand::Disarm);
+    let deadline = Instant::now() + Duration::from_secs(5);
+    loop {
+        match v.poll_command(t) {
+            CommandState::Accepted if !v.status().armed => return Ok(()),
+            CommandState::Rejected { reason } => {
+                return Err(format!("the vehicle refused to disarm ({reason})"))
+            }
+            CommandState::TimedOut => return Err("disarming got no acknowledgement".into()),
+            _ if Instant::now() > deadline => {
+                return Err("the vehicle did not disarm within 5 s".into())
+            }
+            _ => v.spin(20_000).map_err(|e| e.to_string())?,
+        }
     }
 }
 
 impl FlightExecutor for MavlinkExecutor {
-    fn fly(&mut self, plan_xml: &str, _iteration: u32) -> Result<FlightLog, String> {
-        fly_mavlink(&self.task, plan_xml, &self.url, &self.opts, &self.profile)
-            .map_err(|e| e.to_string())
+    fn fly(&mut self, plan_xml: &str, iteration: u32) -> Result<FlightLog, String> {
+        if self.last_path.is_some() {
+            self.back_to_start(iteration)?;
+        }
+        let log = fly_mavlink(&self.task, plan_xml, &self.url, &self.opts, &self.profile)
+            .map_err(|e| e.to_string())?;
+        self.last_path = Some(srdrone_drone::homing::flown_path(&log));
+        Ok(log)
     }
 }
 
-/// The loop's executor named by `--vehicle`: `sim` or `mavlink:URL`.
+/// The loop's executor named by `--vehicle`: `sim` or `mavlink:URL`
+/// (brought back to the start between flights as `reset` says).
 pub fn executor(
     vehicle: &str,
     task: &Task,
     seed: u64,
     envelope: EnvelopeMode,
+    reset: ResetMode,
 ) -> anyhow::Result<Box<dyn FlightExecutor>> {
     match vehicle {
         "sim" => Ok(Box::new(SimExecutor::new(task.clone(), seed, envelope)?)),
@@ -187,6 +377,7 @@ pub fn executor(
                 url,
                 seed,
                 envelope,
+                reset,
             )?)),
             _ => anyhow::bail!("unknown --vehicle `{v}`; valid: sim, mavlink:URL"),
         },

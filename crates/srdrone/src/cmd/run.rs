@@ -31,10 +31,17 @@ pub struct Args {
     pub plan: Option<PathBuf>,
     /// Vehicle: `sim` (the built-in simulator, default) or `mavlink:URL`
     /// (e.g. `mavlink:udpin:0.0.0.0:14540` for PX4 SITL or `srdrone sim
-    /// serve`); every iteration connects and flies over MAVLink, and the
-    /// vehicle must be back at the task's start before each one.
+    /// serve`); every iteration connects and flies over MAVLink, after the
+    /// vehicle is brought back to the task's start (`--reset`).
     #[arg(long, default_value = "sim")]
     pub vehicle: String,
+    /// With `--vehicle mavlink:URL`, how the vehicle gets back to the start
+    /// before every flight after the first: `fly` (retrace the last
+    /// flight's path backwards and land facing the start heading), `sim`
+    /// (ask `srdrone sim serve` to reset its world), `manual` (wait for
+    /// Enter while a person carries it back) or `none`.
+    #[arg(long, value_enum, default_value_t = common::ResetMode::Fly)]
+    pub reset: common::ResetMode,
     /// Reasoner spec (`offline`, `openai:MODEL`, `replay:FILE`, …); default
     /// `SRDRONE_LLM` or `offline`.
     #[arg(long)]
@@ -113,7 +120,7 @@ pub fn run(args: Args) -> anyhow::Result<ExitCode> {
     };
     let reasoner = common::reasoner(args.llm.as_deref(), args.record.as_deref())?;
     let mission = common::mission_of(&task)?;
-    let mut exec = common::executor(&args.vehicle, &task, args.seed, env)?;
+    let mut exec = common::executor(&args.vehicle, &task, args.seed, env, args.reset)?;
     let task_for_oracle = task.clone();
     let oracle =
         move |log: &srdrone_msg::FlightLog| srdrone_eval::oracle::check(&task_for_oracle, log);

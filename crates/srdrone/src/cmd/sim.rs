@@ -76,24 +76,39 @@ fn serve(a: ServeArgs) -> anyhow::Result<ExitCode> {
             return bad(a.json, format!("--duration must be positive, got {d}"));
         }
     }
-    let sim = match &a.task {
-        Some(path) => {
-            let task = match srdrone_eval::load_task(path) {
-                Ok(t) => t,
-                Err(e) => return bad(a.json, format!("{}: {e}", path.display())),
-            };
-            match SimVehicle::for_task(&task, SimParams::default(), a.seed) {
-                Ok(s) => s,
-                Err(e) => return bad(a.json, format!("{}: {e}", path.display())),
+    let task = match &a.task {
+        Some(path) => match srdrone_eval::load_task(path) {
+            Ok(t) => Some(t),
+            Err(e) => return bad(a.json, format!("{}: {e}", path.display())),
+        },
+        None => None,
+    };
+    // The same vehicle and world, built again on a reset request
+    // (`srdrone run --reset sim`).
+    let seed = a.seed;
+    let build = move || -> Result<SimVehicle, String> {
+        match &task {
+            Some(t) => {
+                SimVehicle::for_task(t, SimParams::default(), seed).map_err(|e| e.to_string())
             }
+            None => SimVehicle::new(
+                Scene::default(),
+                Start::default(),
+                SimParams::default(),
+                seed,
+            )
+            .map_err(|e| format!("building the simulator: {e}")),
         }
-        None => SimVehicle::new(
-            Scene::default(),
-            Start::default(),
-            SimParams::default(),
-            a.seed,
-        )
-        .context("building the simulator")?,
+    };
+    let sim = match build() {
+        Ok(s) => s,
+        Err(e) => {
+            let what = a
+                .task
+                .as_ref()
+                .map_or("the simulator".to_string(), |p| p.display().to_string());
+            return bad(a.json, format!("{what}: {e}"));
+        }
     };
     let opts = ServeOptions {
         system_id: a.system_id,
@@ -103,7 +118,7 @@ fn serve(a: ServeArgs) -> anyhow::Result<ExitCode> {
         ..Default::default()
     };
     let mut server = match MavlinkServer::new(&a.mavlink, sim, opts) {
-        Ok(s) => s,
+        Ok(s) => s.with_reset(Box::new(build)),
         Err(e) => return bad(a.json, e.to_string()),
     };
     if !a.quiet {
