@@ -28,7 +28,7 @@ pub enum MavlinkError {
         /// What was (not) heard.
         reason: String,
     },
-    /// A feature this build does not support (e.g. serial links).
+    /// A feature this build does not support.
     #[error("unsupported: {0}")]
     Unsupported(String),
     /// Bad options.

@@ -118,13 +118,6 @@ pub enum Received {
 impl Link {
     /// Opens `url`, sending as `system_id`/`component_id`.
     pub fn open(url: &LinkUrl, system_id: u8, component_id: u8) -> Result<Link, MavlinkError> {
-        if let LinkUrl::Serial { port, .. } = url {
-            return Err(MavlinkError::Unsupported(format!(
-                "serial link `{port}`: this build of srdrone-mavlink has no serial transport \
-                 (rust-mavlink feature `transport-direct-serial` is off); bridge the port to UDP, \
-                 e.g. with mavlink-router or MAVProxy, and use udpin:"
-            )));
-        }
         let conn = mavlink::connect::<Msg>(&url.to_mavlink()).map_err(|e| MavlinkError::Io {
             url: url.to_string(),
             reason: e.to_string(),
@@ -219,9 +212,9 @@ mod tests {
     }
 
     #[test]
-    fn serial_is_a_clear_error() {
-        let url = LinkUrl::parse("serial:/dev/ttyACM0:57600").unwrap();
+    fn a_missing_serial_port_is_a_clear_error() {
+        let url = LinkUrl::parse("serial:/dev/srdrone-no-such-tty:57600").unwrap();
         let e = Link::open(&url, 1, 1).err().unwrap().to_string();
-        assert!(e.contains("no serial transport"), "{e}");
+        assert!(e.contains("serial:/dev/srdrone-no-such-tty:57600"), "{e}");
     }
 }

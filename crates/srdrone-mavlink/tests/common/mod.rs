@@ -75,9 +75,19 @@ pub fn serve_resettable(
     reset: Option<srdrone_mavlink::ResetFn<SimVehicle>>,
 ) -> Served {
     let port = free_port();
+    serve_on(format!("udpin:127.0.0.1:{port}"), port, sim, opts, reset)
+}
+
+/// Serves `sim` on `url` (`port` is only reported back).
+pub fn serve_on(
+    url: String,
+    port: u16,
+    sim: SimVehicle,
+    opts: ServeOptions,
+    reset: Option<srdrone_mavlink::ResetFn<SimVehicle>>,
+) -> Served {
     let stop = Arc::new(AtomicBool::new(false));
     let s2 = stop.clone();
-    let url = format!("udpin:127.0.0.1:{port}");
     let (tx, rx) = std::sync::mpsc::channel();
     let handle = std::thread::spawn(move || {
         let mut server = MavlinkServer::new(&url, sim, opts).unwrap();
