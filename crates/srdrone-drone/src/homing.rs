@@ -10,7 +10,10 @@
 //! [`SIMPLIFY_M`]), then the tree climbs, flies the corners in reverse,
 //! turns to the start heading above the start point and lands. It is an
 //! ordinary plan for this library's nodes, so it is validated and flown
-//! under the same safety envelope as any other.
+//! like any other; `srdrone run` flies it with the envelope enforcing, so
+//! that no-fly zones are hard limits on the way back. Unlike SmartRTL it
+//! does not cut out loops of the path, so the way back is as long as the
+//! flight (minus what the thinning removes).
 
 use srdrone_msg::{FlightLog, Start, Vec3};
 
@@ -44,13 +47,23 @@ pub fn flown_path(log: &FlightLog) -> Vec<Vec3> {
 /// The tree that brings a vehicle landed at `position` / `yaw_deg` back to
 /// `start`, retracing `flown` (the positions of the flight that brought it
 /// there, [`flown_path`]) when that flight ended near `position`; a straight
-/// transit at the flight's highest altitude otherwise. `None` when the
-/// vehicle is already at the start.
-pub fn return_plan(flown: &[Vec3], position: Vec3, yaw_deg: f64, start: &Start) -> Option<String> {
+/// transit at the flight's highest altitude otherwise. Every waypoint is at
+/// least `min_altitude_m` (the profile's limit) and 0.8 m above the start.
+/// A vehicle on the start point that only faces the wrong way climbs,
+/// turns and lands. `None` when the vehicle is already at the start.
+pub fn return_plan(
+    flown: &[Vec3],
+    position: Vec3,
+    yaw_deg: f64,
+    start: &Start,
+    min_altitude_m: f64,
+) -> Option<String> {
     if at_start(position, yaw_deg, start) {
         return None;
     }
     let ground = start.position.z;
+    let on_start =
+        (position.x - start.position.x).hypot(position.y - start.position.y) <= AT_START_M;
     let airborne: Vec<Vec3> = flown
         .iter()
         .filter(|p| p.z - ground > AIRBORNE_M && p.is_finite())
@@ -59,19 +72,26 @@ pub fn return_plan(flown: &[Vec3], position: Vec3, yaw_deg: f64, start: &Start) 
     let ends_here = airborne
         .last()
         .is_some_and(|p| (p.x - position.x).hypot(p.y - position.y) <= 1.0);
-    let mut path: Vec<Vec3> = if ends_here {
+    let mut path: Vec<Vec3> = if ends_here && !on_start {
         let mut back = simplify(&airborne, SIMPLIFY_M);
         back.reverse();
         back
     } else {
         Vec::new()
     };
-    let floor = ground + MIN_TRANSIT_M;
+    let floor = ground + MIN_TRANSIT_M.max(min_altitude_m);
+    for p in &mut path {
+        p.z = p.z.max(floor);
+    }
     let near = |p: &Vec3, q: Vec3| (p.x - q.x).hypot(p.y - q.y) <= AT_START_M;
     // Climb straight up where the vehicle stands, to the altitude the last
     // flight came down from there; a straight transit flies at the last
     // flight's highest altitude.
-    let cruise = airborne.iter().map(|p| p.z).fold(floor, f64::max);
+    let cruise = if on_start {
+        floor
+    } else {
+        airborne.iter().map(|p| p.z).fold(floor, f64::max)
+    };
     let mut climb_to: Option<f64> = None;
     while path.first().is_some_and(|p| near(p, position)) {
         let z = path.remove(0).z;
@@ -211,8 +231,8 @@ mod tests {
     #[test]
     fn at_start_means_no_plan() {
         let start = Start::default();
-        assert!(return_plan(&[], Vec3::new(0.1, -0.1, 0.0), 5.0, &start).is_none());
-        assert!(return_plan(&[], Vec3::new(0.1, 0.0, 0.0), 90.0, &start).is_some());
+        assert!(return_plan(&[], Vec3::new(0.1, -0.1, 0.0), 5.0, &start, 0.0).is_none());
+        assert!(return_plan(&[], Vec3::new(0.1, 0.0, 0.0), 90.0, &start, 0.0).is_some());
         assert!(at_start(Vec3::ZERO, 359.0, &start), "headings wrap");
     }
 
@@ -233,6 +253,7 @@ mod tests {
             Vec3::new(4.0, 0.0, 0.0),
             0.0,
             &Start::default(),
+            0.3,
         )
         .unwrap();
         let fly: Vec<&str> = plan
@@ -255,7 +276,14 @@ mod tests {
     fn a_vehicle_moved_by_hand_flies_straight_back() {
         let flown = legs(&[Vec3::new(0.0, 0.0, 1.0), Vec3::new(3.0, 0.0, 1.0)]);
         // It landed at (3, 0) but is now at (1, 5): the log is not its way back.
-        let plan = return_plan(&flown, Vec3::new(1.0, 5.0, 0.0), 30.0, &Start::default()).unwrap();
+        let plan = return_plan(
+            &flown,
+            Vec3::new(1.0, 5.0, 0.0),
+            30.0,
+            &Start::default(),
+            0.3,
+        )
+        .unwrap();
         let fly: Vec<&str> = plan
             .lines()
             .filter(|l| l.contains("FlyToCoordinates"))
@@ -263,5 +291,50 @@ mod tests {
         assert_eq!(fly.len(), 1, "{plan}");
         assert!(fly[0].contains("\"0;0;1\""), "{plan}");
         assert!(plan.contains("takeoff_target=\"1;5;1\""), "{plan}");
+    }
+
+    #[test]
+    fn only_the_heading_wrong_turns_on_the_spot_and_waypoints_keep_the_floor() {
+        // Landed on the start, facing 90°: no retrace of the whole mission.
+        let flown = legs(&[
+            Vec3::new(0.0, 0.0, 1.0),
+            Vec3::new(3.0, 0.0, 1.0),
+            Vec3::new(0.1, 0.0, 1.0),
+        ]);
+        let plan = return_plan(
+            &flown,
+            Vec3::new(0.1, 0.0, 0.0),
+            90.0,
+            &Start::default(),
+            0.3,
+        )
+        .unwrap();
+        let fly: Vec<&str> = plan
+            .lines()
+            .filter(|l| l.contains("FlyToCoordinates"))
+            .collect();
+        assert_eq!(fly.len(), 1, "{plan}");
+        assert!(fly[0].contains("\"0;0;0.8\""), "{plan}");
+        // A profile floor above the transit minimum lifts every waypoint.
+        let low = legs(&[
+            Vec3::new(0.0, 0.0, 0.5),
+            Vec3::new(3.0, 0.0, 0.5),
+            Vec3::new(3.0, 2.0, 0.5),
+        ]);
+        let plan =
+            return_plan(&low, Vec3::new(3.0, 2.0, 0.0), 0.0, &Start::default(), 1.5).unwrap();
+        for l in plan
+            .lines()
+            .filter(|l| l.contains("coordinates=") || l.contains("takeoff_target="))
+        {
+            let z: f64 = l
+                .rsplit(';')
+                .next()
+                .unwrap()
+                .trim_end_matches("\"/>")
+                .parse()
+                .unwrap();
+            assert!(z >= 1.5, "{l}\n{plan}");
+        }
     }
 }

@@ -49,6 +49,7 @@ fn the_way_back_retraces_the_detour_and_the_straight_line_would_not_do() {
             there.position,
             there.yaw_deg,
             &task.start,
+            0.3,
         )
         .expect("a way back");
         let home = srdrone_drone::fly(&from(&task, there), &back, &enforce(3)).unwrap();
@@ -72,7 +73,7 @@ fn the_way_back_retraces_the_detour_and_the_straight_line_would_not_do() {
             last.yaw_deg
         );
         // The straight line home, for contrast: refused or hits something.
-        let straight = return_plan(&[], there.position, there.yaw_deg, &task.start).unwrap();
+        let straight = return_plan(&[], there.position, there.yaw_deg, &task.start, 0.3).unwrap();
         let direct = srdrone_drone::fly(&from(&task, there), &straight, &enforce(3)).unwrap();
         let d = direct.end.as_ref().unwrap();
         let last = direct.telemetry.last().unwrap();

@@ -3,6 +3,7 @@
 //! that the serial transport configures (8N1, raw, no flow control), and
 //! the two pty masters are bridged byte by byte, like a pair of telemetry
 //! radios. The vehicle connects, arms, climbs, lands and disarms over it.
+#![cfg(unix)]
 
 mod common;
 
@@ -19,17 +20,15 @@ use srdrone_msg::{CommandState, CommandTicket, LandedState, Vehicle, VehicleComm
 fn pty() -> (File, OwnedFd, String) {
     let (mut m, mut s) = (0, 0);
     let mut name = [0 as libc::c_char; 128];
+    // Raw from the start: bytes sent before the far end opens its port
+    // must not be echoed or rewritten by a cooked line discipline.
+    // SAFETY: a zeroed termios is a valid value for cfmakeraw to fill in.
+    let mut raw: libc::termios = unsafe { std::mem::zeroed() };
+    // SAFETY: `raw` is a valid, exclusively borrowed termios.
+    unsafe { libc::cfmakeraw(&mut raw) };
     // SAFETY: openpty writes two fds and a NUL-terminated name into the
-    // buffers we own; no termios or window size is passed.
-    let rc = unsafe {
-        libc::openpty(
-            &mut m,
-            &mut s,
-            name.as_mut_ptr(),
-            std::ptr::null(),
-            std::ptr::null(),
-        )
-    };
+    // buffers we own and reads the termios we pass; no window size.
+    let rc = unsafe { libc::openpty(&mut m, &mut s, name.as_mut_ptr(), &raw, std::ptr::null()) };
     assert_eq!(rc, 0, "openpty: {}", std::io::Error::last_os_error());
     // SAFETY: both fds were just opened by openpty and are owned here only.
     let (master, slave) = unsafe { (File::from_raw_fd(m), OwnedFd::from_raw_fd(s)) };

@@ -485,7 +485,11 @@ pub fn evidence_node_ids(tree_xml: &str, text: &str) -> Vec<String> {
             .next()
             .unwrap_or("");
         let id = last.split('[').next().unwrap_or("");
-        if id.len() > 1 && id.chars().all(|c| c.is_ascii_alphanumeric() || c == '_') {
+        // A node ID: `TakeOff`, `ForwardDetect2D`; not "yes/no" or "3/12".
+        if id.len() > 1
+            && id.starts_with(|c: char| c.is_ascii_uppercase())
+            && id.chars().all(|c| c.is_ascii_alphanumeric() || c == '_')
+        {
             ids.push(id.to_string());
         }
     }
@@ -496,21 +500,18 @@ pub fn evidence_node_ids(tree_xml: &str, text: &str) -> Vec<String> {
 
 fn node_id_in(raw: &str, ids: &[String]) -> Option<String> {
     // Earliest match; at the same place the longest (Land vs HLand).
+    let b = raw.as_bytes();
     let mut best: Option<(usize, &str)> = None;
     for id in ids {
-        let mut from = 0;
-        while let Some(off) = raw[from..].find(id.as_str()) {
-            let i = from + off;
+        let whole = raw.match_indices(id.as_str()).find(|(i, _)| {
             let end = i + id.len();
-            let before_ok = i == 0 || !raw.as_bytes()[i - 1].is_ascii_alphanumeric();
-            let after_ok = end == raw.len() || !raw.as_bytes()[end].is_ascii_alphanumeric();
-            if before_ok && after_ok {
-                if best.is_none_or(|(bi, bid)| i < bi || (i == bi && id.len() > bid.len())) {
-                    best = Some((i, id));
-                }
-                break;
+            (*i == 0 || !b[i - 1].is_ascii_alphanumeric())
+                && (end == b.len() || !b[end].is_ascii_alphanumeric())
+        });
+        if let Some((i, _)) = whole {
+            if best.is_none_or(|(bi, bid)| i < bi || (i == bi && id.len() > bid.len())) {
+                best = Some((i, id));
             }
-            from = i + 1;
         }
     }
     best.map(|(_, id)| id.to_string())
@@ -1920,6 +1921,27 @@ mod tests {
 
     const BRIEF: &str =
         "The target point is at (4, 1). A no-fly zone covers x from 1 to 2 m and y from 0 to 3 m.";
+
+    #[test]
+    fn node_ids_come_from_the_tree_and_the_evidence_paths_only() {
+        let tree = r#"<root BTCPP_format="4"><BehaviorTree ID="MainTree"><Sequence>
+            <TakeOff takeoff_target="0;0;1"/><HLand/></Sequence></BehaviorTree></root>"#;
+        let text = "1. yes/no 3/12 up/down MainTree/Sequence[0]/MoveLeft[1]: done";
+        assert_eq!(
+            evidence_node_ids(tree, text),
+            ["HLand", "MoveLeft", "TakeOff"].map(String::from)
+        );
+        let ids = evidence_node_ids(tree, text);
+        assert_eq!(
+            node_id_in("then HLand at 2 m", &ids).as_deref(),
+            Some("HLand")
+        );
+        assert_eq!(
+            node_id_in("Landed. HLandX é TakeOff", &ids).as_deref(),
+            Some("TakeOff")
+        );
+        assert_eq!(node_id_in("é… no node here", &ids), None);
+    }
 
     #[test]
     fn nfz_entry_is_a_failure_naming_the_line_and_node() {

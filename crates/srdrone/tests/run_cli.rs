@@ -222,7 +222,8 @@ fn run_over_mavlink_brings_the_vehicle_back_between_iterations() {
         assert_eq!(out.status.code(), Some(0), "--reset {reset}: {stderr}");
         if reset == "fly" {
             assert!(
-                stderr.contains("flew back to the start along the last flight's path"),
+                stderr.contains("flying back to the start along the last flight's path")
+                    && stderr.contains("back at the start (NWU"),
                 "{stderr}"
             );
         }

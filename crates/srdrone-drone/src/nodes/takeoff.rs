@@ -103,6 +103,8 @@ pub struct TakeOff {
     /// MAVLink vehicle's armed flag comes with the next heartbeat, after
     /// the command's acknowledgement).
     seen_armed: bool,
+    /// Height where the takeoff began, m.
+    start_z: f64,
 }
 
 impl Default for TakeOff {
@@ -114,6 +116,7 @@ impl Default for TakeOff {
             first_sent_us: 0,
             rearms: 0,
             seen_armed: false,
+            start_z: 0.0,
         }
     }
 }
@@ -195,7 +198,11 @@ impl TakeOff {
                     if st.armed {
                         self.seen_armed = true;
                     } else if self.seen_armed {
-                        if st.landed != LandedState::InAir && self.rearms < REARM_ATTEMPTS {
+                        // Only on the ground where it stood: a disarm in the
+                        // air, or a person's disarm after it left, is final.
+                        let standing = st.landed == LandedState::OnGround
+                            && (d.position().z - self.start_z).abs() < 0.15;
+                        if standing && self.rearms < REARM_ATTEMPTS {
                             self.seen_armed = false;
                             self.rearms += 1;
                             act.note("rearms", self.rearms.to_string());
@@ -236,6 +243,7 @@ impl DroneAction for TakeOff {
         } else {
             self.rearms = 0;
             self.seen_armed = false;
+            self.start_z = d.position().z;
             // Check the envelope before arming.
             let from = d.position();
             if let Err(v) =

@@ -193,9 +193,17 @@ impl MavlinkExecutor {
         })
     }
 
+    /// Connects and listens for a second, so that attitude and landed state
+    /// (EXTENDED_SYS_STATE comes at 2 Hz) are known before they are read.
     fn connect(&self) -> Result<srdrone_mavlink::MavlinkVehicle, String> {
-        srdrone_mavlink::connect(&self.url, srdrone_mavlink::ConnectOptions::default())
-            .map_err(|e| format!("connecting to mavlink:{}: {e}", self.url))
+        use srdrone_msg::Vehicle;
+        let mut v = srdrone_mavlink::connect(&self.url, srdrone_mavlink::ConnectOptions::default())
+            .map_err(|e| format!("connecting to mavlink:{}: {e}", self.url))?;
+        for _ in 0..50 {
+            v.spin(20_000)
+                .map_err(|e| format!("mavlink:{}: {e}", self.url))?;
+        }
+        Ok(v)
     }
 
     /// Brings the vehicle back to the start before the next flight.
@@ -238,6 +246,11 @@ impl MavlinkExecutor {
                                  only `srdrone sim serve` resets, and only while disarmed"
                             ))
                         }
+                        srdrone_msg::CommandState::TimedOut => {
+                            return Err("--reset sim: the reset got no acknowledgement \
+                                        (timed out after its retries)"
+                                .into())
+                        }
                         _ if std::time::Instant::now() > deadline => {
                             return Err("--reset sim: no answer to the reset in 5 s".into())
                         }
@@ -259,9 +272,20 @@ impl MavlinkExecutor {
                 let here = v.local_position().position;
                 let yaw = v.attitude().yaw.to_degrees();
                 let flown = self.last_path.clone().unwrap_or_default();
-                let Some(plan) = srdrone_drone::homing::return_plan(&flown, here, yaw, &start)
-                else {
+                let Some(plan) = srdrone_drone::homing::return_plan(
+                    &flown,
+                    here,
+                    yaw,
+                    &start,
+                    self.profile.limits.min_altitude_m,
+                ) else {
                     return Ok(());
+                };
+                // The way back is not judged, only flown: no-fly zones are
+                // hard limits on it, whatever --envelope says.
+                let homing_opts = ExecOptions {
+                    envelope: EnvelopeMode::Enforce,
+                    ..self.opts.clone()
                 };
                 use std::cell::RefCell;
                 use std::rc::Rc;
@@ -269,6 +293,11 @@ impl MavlinkExecutor {
                     .map_err(|e| format!("task world: {e}"))?;
                 world.room = self.task.room;
                 let radius = self.profile.sim_params().radius_m;
+                eprintln!(
+                    "srdrone run: iteration {iteration}: flying back to the start along the last \
+                     flight's path ({} waypoints; --reset manual to do it by hand)",
+                    plan.matches("<FlyToCoordinates").count()
+                );
                 let vehicle: Rc<RefCell<dyn srdrone_msg::Vehicle>> = Rc::new(RefCell::new(v));
                 let log = srdrone_drone::fly_vehicle(
                     vehicle.clone(),
@@ -276,14 +305,20 @@ impl MavlinkExecutor {
                     srdrone_drone::VehicleFlight::for_task(
                         &self.task,
                         self.profile.clone(),
-                        &self.opts,
+                        &homing_opts,
                         world,
                         radius,
                     ),
-                )
-                .map_err(|e| format!("--reset fly: flying back to the start: {e}"))?;
+                );
+                let log = match log {
+                    Ok(l) => l,
+                    Err(e) => {
+                        land_if_flying(&mut *vehicle.borrow_mut());
+                        return Err(format!("--reset fly: flying back to the start: {e}"));
+                    }
+                };
                 let end = log.end.as_ref();
-                let v = vehicle.borrow();
+                let mut v = vehicle.borrow_mut();
                 let (p, yaw) = (v.local_position().position, v.attitude().yaw.to_degrees());
                 if end.is_none_or(|e| e.tree_status != "SUCCESS")
                     || !srdrone_drone::homing::at_start(p, yaw, &start)
@@ -298,6 +333,7 @@ impl MavlinkExecutor {
                         })
                         .or_else(|| end.map(|e| e.reason.clone()))
                         .unwrap_or_else(|| "flight cut short".into());
+                    land_if_flying(&mut *v);
                     return Err(format!(
                         "--reset fly: the way back to the start did not get there \
                          ({why}; now at NWU {:.2}, {:.2} facing {:.0}°)",
@@ -305,12 +341,29 @@ impl MavlinkExecutor {
                     ));
                 }
                 eprintln!(
-                    "srdrone run: iteration {iteration}: flew back to the start along the last \
-                     flight's path ({} waypoints)",
-                    plan.matches("<FlyToCoordinates").count()
+                    "srdrone run: iteration {iteration}: back at the start (NWU {:.2}, {:.2}, \
+                     facing {:.0}°)",
+                    p.x, p.y, yaw
                 );
                 Ok(())
             }
+        }
+    }
+}
+
+/// Lands a vehicle a failed way back left in the air (rather than leaving
+/// it to the link-loss failsafe when the connection closes), waiting up to
+/// 30 s for the touchdown.
+fn land_if_flying(v: &mut dyn srdrone_msg::Vehicle) {
+    use srdrone_msg::{LandedState, VehicleCommand};
+    if v.status().landed == LandedState::OnGround {
+        return;
+    }
+    eprintln!("srdrone run: landing where the vehicle is");
+    let _ = v.send_command(VehicleCommand::Land);
+    for _ in 0..1500 {
+        if v.status().landed == LandedState::OnGround || v.spin(20_000).is_err() {
+            return;
         }
     }
 }
@@ -325,9 +378,10 @@ fn disarm_on_the_ground(v: &mut srdrone_mavlink::MavlinkVehicle) -> Result<(), S
     if !st.armed {
         return Ok(());
     }
-    if matches!(st.landed, LandedState::InAir | LandedState::TakingOff) {
+    let low = v.local_position().position.z < 0.2;
+    if !(st.landed == LandedState::OnGround || (st.landed == LandedState::Unknown && low)) {
         return Err(format!(
-            "the vehicle is still flying ({:?}); land it first",
+            "the vehicle is not on the ground (landed state {:?}); land it first",
             st.landed
         ));
     }
