@@ -2,7 +2,9 @@
 //! reasoner from a spec string, the simulator as a `FlightExecutor`, the
 //! mission of a task, the embedder for retrieval, and the run report.
 
+use std::cell::RefCell;
 use std::path::{Path, PathBuf};
+use std::rc::Rc;
 
 use anyhow::Context;
 use srdrone_drone::{EnvelopeMode, ExecError, ExecOptions, Profile};
@@ -113,21 +115,59 @@ pub fn fly_mavlink(
     opts: &ExecOptions,
     profile: &Profile,
 ) -> Result<FlightLog, ExecError> {
-    use std::cell::RefCell;
-    use std::rc::Rc;
     srdrone_drone::validate_plan(plan, profile)?;
     let v = srdrone_mavlink::connect(url, srdrone_mavlink::ConnectOptions::default())
         .map_err(|e| ExecError::Options(format!("connecting to mavlink:{url}: {e}")))?;
+    fly_connected(Rc::new(RefCell::new(v)), task, plan, opts, profile)
+}
+
+/// Flies `plan` for `task` on an already connected vehicle (the task's
+/// world for the seed is only recorded for the oracle).
+fn fly_connected(
+    vehicle: Rc<RefCell<dyn srdrone_msg::Vehicle>>,
+    task: &srdrone_msg::Task,
+    plan: &str,
+    opts: &ExecOptions,
+    profile: &Profile,
+) -> Result<FlightLog, ExecError> {
     let mut world = srdrone_sim::instantiate(task, opts.seed)
         .map_err(|e| ExecError::Options(format!("task world for seed {}: {e}", opts.seed)))?;
     world.room = task.room;
     let radius = profile.sim_params().radius_m;
-    let vehicle: Rc<RefCell<dyn srdrone_msg::Vehicle>> = Rc::new(RefCell::new(v));
     srdrone_drone::fly_vehicle(
         vehicle,
         plan,
         srdrone_drone::VehicleFlight::for_task(task, profile.clone(), opts, world, radius),
     )
+}
+
+/// Waits up to 5 s for the answer to the command `t` (`what` names it in
+/// errors), then for `done` to hold.
+fn await_command(
+    v: &mut dyn srdrone_msg::Vehicle,
+    t: srdrone_msg::CommandTicket,
+    what: &str,
+    done: impl Fn(&dyn srdrone_msg::Vehicle) -> bool,
+) -> Result<(), String> {
+    use srdrone_msg::CommandState;
+    let deadline = std::time::Instant::now() + std::time::Duration::from_secs(5);
+    loop {
+        match v.poll_command(t) {
+            CommandState::Accepted if done(v) => return Ok(()),
+            CommandState::Rejected { reason } => {
+                return Err(format!("the vehicle refused {what} ({reason})"))
+            }
+            CommandState::TimedOut => {
+                return Err(format!(
+                    "{what} got no acknowledgement (timed out after its retries)"
+                ))
+            }
+            _ if std::time::Instant::now() > deadline => {
+                return Err(format!("no answer to {what} within 5 s"))
+            }
+            _ => v.spin(20_000).map_err(|e| e.to_string())?,
+        }
+    }
 }
 
 /// How the loop brings a MAVLink vehicle back to the task's start before
@@ -236,28 +276,12 @@ impl MavlinkExecutor {
                     disarm_on_the_ground(&mut v).map_err(|e| format!("--reset sim: {e}"))?;
                 }
                 let t = v.request_sim_reset();
-                let deadline = std::time::Instant::now() + std::time::Duration::from_secs(5);
-                loop {
-                    match v.poll_command(t) {
-                        srdrone_msg::CommandState::Accepted => break,
-                        srdrone_msg::CommandState::Rejected { reason } => {
-                            return Err(format!(
-                                "--reset sim: the vehicle refused the reset ({reason}); \
-                                 only `srdrone sim serve` resets, and only while disarmed"
-                            ))
-                        }
-                        srdrone_msg::CommandState::TimedOut => {
-                            return Err("--reset sim: the reset got no acknowledgement \
-                                        (timed out after its retries)"
-                                .into())
-                        }
-                        _ if std::time::Instant::now() > deadline => {
-                            return Err("--reset sim: no answer to the reset in 5 s".into())
-                        }
-                        _ => v.spin(20_000).map_err(|e| format!("--reset sim: {e}"))?,
-                    }
-                }
-                Ok(())
+                await_command(&mut v, t, "the reset", |_| true).map_err(|e| {
+                    format!(
+                        "--reset sim: {e}; only `srdrone sim serve` resets, and only while \
+                         disarmed"
+                    )
+                })
             }
             ResetMode::Fly => {
                 let v = self.connect()?;
@@ -287,28 +311,18 @@ impl MavlinkExecutor {
                     envelope: EnvelopeMode::Enforce,
                     ..self.opts.clone()
                 };
-                use std::cell::RefCell;
-                use std::rc::Rc;
-                let mut world = srdrone_sim::instantiate(&self.task, self.opts.seed)
-                    .map_err(|e| format!("task world: {e}"))?;
-                world.room = self.task.room;
-                let radius = self.profile.sim_params().radius_m;
                 eprintln!(
                     "srdrone run: iteration {iteration}: flying back to the start along the last \
                      flight's path ({} waypoints; --reset manual to do it by hand)",
                     plan.matches("<FlyToCoordinates").count()
                 );
                 let vehicle: Rc<RefCell<dyn srdrone_msg::Vehicle>> = Rc::new(RefCell::new(v));
-                let log = srdrone_drone::fly_vehicle(
+                let log = fly_connected(
                     vehicle.clone(),
+                    &self.task,
                     &plan,
-                    srdrone_drone::VehicleFlight::for_task(
-                        &self.task,
-                        self.profile.clone(),
-                        &homing_opts,
-                        world,
-                        radius,
-                    ),
+                    &homing_opts,
+                    &self.profile,
                 );
                 let log = match log {
                     Ok(l) => l,
@@ -372,8 +386,7 @@ fn land_if_flying(v: &mut dyn srdrone_msg::Vehicle) {
 /// disarm by themselves only after a while); an error if it is flying or
 /// refuses.
 fn disarm_on_the_ground(v: &mut srdrone_mavlink::MavlinkVehicle) -> Result<(), String> {
-    use srdrone_msg::{CommandState, LandedState, Vehicle, VehicleCommand};
-    use std::time::{Duration, Instant};
+    use srdrone_msg::{LandedState, Vehicle, VehicleCommand};
     let st = v.status();
     if !st.armed {
         return Ok(());
@@ -386,20 +399,7 @@ fn disarm_on_the_ground(v: &mut srdrone_mavlink::MavlinkVehicle) -> Result<(), S
         ));
     }
     let t = v.send_command(VehicleCommand::Disarm);
-    let deadline = Instant::now() + Duration::from_secs(5);
-    loop {
-        match v.poll_command(t) {
-            CommandState::Accepted if !v.status().armed => return Ok(()),
-            CommandState::Rejected { reason } => {
-                return Err(format!("the vehicle refused to disarm ({reason})"))
-            }
-            CommandState::TimedOut => return Err("disarming got no acknowledgement".into()),
-            _ if Instant::now() > deadline => {
-                return Err("the vehicle did not disarm within 5 s".into())
-            }
-            _ => v.spin(20_000).map_err(|e| e.to_string())?,
-        }
-    }
+    await_command(v, t, "disarming", |v| !v.status().armed)
 }
 
 impl FlightExecutor for MavlinkExecutor {
