@@ -3,6 +3,8 @@
 
 mod common;
 
+use common::{spin_until, wait_cmd};
+
 use std::cell::RefCell;
 use std::net::UdpSocket;
 use std::rc::Rc;
@@ -13,8 +15,8 @@ use srdrone_mavlink::{
     connect, Autopilot, ConnectOptions, Link, LinkUrl, MavlinkError, Msg, Received, ServeOptions,
 };
 use srdrone_msg::{
-    ActionStatus, CommandState, CommandTicket, EventKind, FlightMode, LandedState,
-    TrajectorySetpoint, Vec3, Vehicle, VehicleCommand, VehicleError,
+    ActionStatus, CommandState, EventKind, FlightMode, LandedState, TrajectorySetpoint, Vec3,
+    Vehicle, VehicleCommand, VehicleError,
 };
 
 fn opts() -> ConnectOptions {
@@ -23,28 +25,6 @@ fn opts() -> ConnectOptions {
         log: false,
         ..Default::default()
     }
-}
-
-fn wait_cmd(v: &mut impl Vehicle, t: CommandTicket, secs: f64) -> CommandState {
-    let until = Instant::now() + Duration::from_secs_f64(secs);
-    loop {
-        let s = v.poll_command(t);
-        if s != CommandState::Pending || Instant::now() > until {
-            return s;
-        }
-        let _ = v.spin(20_000);
-    }
-}
-
-fn spin_until(v: &mut impl Vehicle, secs: f64, mut ok: impl FnMut(&dyn Vehicle) -> bool) -> bool {
-    let until = Instant::now() + Duration::from_secs_f64(secs);
-    while Instant::now() < until {
-        v.spin(20_000).unwrap();
-        if ok(v) {
-            return true;
-        }
-    }
-    false
 }
 
 #[test]

@@ -9,6 +9,8 @@
 
 mod common;
 
+use common::{spin_until, wait_cmd};
+
 use std::cell::RefCell;
 use std::io::{BufRead, BufReader, Write};
 use std::process::{Child, ChildStdin, Command, Stdio};
@@ -18,8 +20,7 @@ use std::time::{Duration, Instant};
 
 use srdrone_mavlink::{connect, Autopilot, ConnectOptions, MavlinkError, MavlinkVehicle};
 use srdrone_msg::{
-    ActionStatus, CommandState, CommandTicket, EventKind, FlightMode, LandedState, Vec3, Vehicle,
-    VehicleCommand,
+    ActionStatus, CommandState, EventKind, FlightMode, LandedState, Vec3, Vehicle, VehicleCommand,
 };
 
 /// The MAVSDK vehicle process; told to quit (then killed) when dropped.
@@ -107,35 +108,9 @@ impl Drop for MavsdkVehicle {
     }
 }
 
-fn wait_cmd(v: &mut MavlinkVehicle, t: CommandTicket, secs: f64) -> CommandState {
-    let until = Instant::now() + Duration::from_secs_f64(secs);
-    loop {
-        let s = v.poll_command(t);
-        if s != CommandState::Pending || Instant::now() > until {
-            return s;
-        }
-        let _ = v.spin(20_000);
-    }
-}
-
 fn command(v: &mut MavlinkVehicle, cmd: VehicleCommand) -> CommandState {
     let t = v.send_command(cmd);
     wait_cmd(v, t, 6.0)
-}
-
-fn spin_until(
-    v: &mut MavlinkVehicle,
-    secs: f64,
-    mut ok: impl FnMut(&MavlinkVehicle) -> bool,
-) -> bool {
-    let until = Instant::now() + Duration::from_secs_f64(secs);
-    while Instant::now() < until {
-        let _ = v.spin(20_000);
-        if ok(v) {
-            return true;
-        }
-    }
-    false
 }
 
 fn temporarily_rejected() -> CommandState {

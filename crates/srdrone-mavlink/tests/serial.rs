@@ -7,13 +7,14 @@
 
 mod common;
 
+use common::{spin_until, wait_cmd};
+
 use std::fs::File;
 use std::io::{Read, Write};
 use std::os::fd::{FromRawFd, OwnedFd};
-use std::time::{Duration, Instant};
 
 use srdrone_mavlink::{connect, Autopilot, ConnectOptions, ServeOptions};
-use srdrone_msg::{CommandState, CommandTicket, LandedState, Vehicle, VehicleCommand};
+use srdrone_msg::{CommandState, LandedState, Vehicle, VehicleCommand};
 
 /// A pty pair: the master, the slave kept open (a master whose slave has
 /// no opener reads EIO), and the slave's path.
@@ -54,28 +55,6 @@ fn pump(mut a: File, mut b: File) {
             }
         }
     });
-}
-
-fn wait_cmd(v: &mut impl Vehicle, t: CommandTicket, secs: f64) -> CommandState {
-    let until = Instant::now() + Duration::from_secs_f64(secs);
-    loop {
-        let s = v.poll_command(t);
-        if s != CommandState::Pending || Instant::now() > until {
-            return s;
-        }
-        v.spin(20_000).ok();
-    }
-}
-
-fn spin_until(v: &mut impl Vehicle, secs: f64, ok: impl Fn(&dyn Vehicle) -> bool) -> bool {
-    let until = Instant::now() + Duration::from_secs_f64(secs);
-    while Instant::now() < until {
-        if ok(v) {
-            return true;
-        }
-        v.spin(20_000).ok();
-    }
-    false
 }
 
 #[test]

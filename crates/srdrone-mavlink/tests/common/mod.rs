@@ -191,3 +191,31 @@ pub fn actions(log: &FlightLog) -> Vec<String> {
         .map(|a| format!("{} {:?} {:?} {:?}", a.node_id, a.status, a.failure, a.ports))
         .collect()
 }
+
+/// Polls `t` until it leaves `Pending` or `secs` pass, spinning `v`.
+pub fn wait_cmd<V: Vehicle>(
+    v: &mut V,
+    t: srdrone_msg::CommandTicket,
+    secs: f64,
+) -> srdrone_msg::CommandState {
+    let until = std::time::Instant::now() + Duration::from_secs_f64(secs);
+    loop {
+        let s = v.poll_command(t);
+        if s != srdrone_msg::CommandState::Pending || std::time::Instant::now() > until {
+            return s;
+        }
+        let _ = v.spin(20_000);
+    }
+}
+
+/// Spins `v` until `ok` holds (true) or `secs` pass (false).
+pub fn spin_until<V: Vehicle>(v: &mut V, secs: f64, mut ok: impl FnMut(&V) -> bool) -> bool {
+    let until = std::time::Instant::now() + Duration::from_secs_f64(secs);
+    while std::time::Instant::now() < until {
+        let _ = v.spin(20_000);
+        if ok(v) {
+            return true;
+        }
+    }
+    false
+}
