@@ -433,19 +433,7 @@ impl MavlinkVehicle {
         let id = s.next_ticket;
         s.next_ticket += 1;
         let (ts, tc) = s.target.unwrap_or((1, 1));
-        let msg = mav::COMMAND_LONG_DATA {
-            param1: p[0],
-            param2: p[1],
-            param3: p[2],
-            param4: p[3],
-            param5: p[4],
-            param6: p[5],
-            param7: p[6],
-            command: cmd,
-            target_system: ts,
-            target_component: tc,
-            confirmation: 0,
-        };
+        let msg = command_long(ts, tc, cmd, p);
         s.commands.insert(id, CommandState::Pending);
         s.pending.insert(
             id,
@@ -854,7 +842,12 @@ fn link_watch(s: &mut Shared, opts: &ConnectOptions, now: Instant, out: &mut Vec
 }
 
 fn command_now(ts: u8, tc: u8, cmd: mav::MavCmd, p: [f32; 7]) -> Msg {
-    Msg::COMMAND_LONG(mav::COMMAND_LONG_DATA {
+    Msg::COMMAND_LONG(command_long(ts, tc, cmd, p))
+}
+
+/// A COMMAND_LONG for `ts`/`tc` with parameters 1–7 from `p`, first send.
+fn command_long(ts: u8, tc: u8, cmd: mav::MavCmd, p: [f32; 7]) -> mav::COMMAND_LONG_DATA {
+    mav::COMMAND_LONG_DATA {
         param1: p[0],
         param2: p[1],
         param3: p[2],
@@ -866,7 +859,7 @@ fn command_now(ts: u8, tc: u8, cmd: mav::MavCmd, p: [f32; 7]) -> Msg {
         target_system: ts,
         target_component: tc,
         confirmation: 0,
-    })
+    }
 }
 
 /// Advances the smooth reference by `dt` and builds the setpoint to stream.
