@@ -7,9 +7,12 @@ use std::cell::RefCell;
 use std::rc::Rc;
 use std::time::Duration;
 
-use srdrone_bt::{ManualClock, NodeStatus, Tree};
+use std::collections::HashMap;
+
+use srdrone_bt::{ManualClock, NodeStatus, Tree, VecCollector};
 use srdrone_msg::{
-    FlightEnd, FlightHeader, FlightLog, FlightMode, LandedState, Vehicle, VehicleError,
+    FlightEnd, FlightHeader, FlightLog, FlightMode, LandedState, TransitionRecord, Vehicle,
+    VehicleError,
 };
 
 use crate::drone::DroneCtx;
@@ -63,6 +66,57 @@ impl LoopEnd {
             crashed: false,
             timed_out: false,
             vehicle_error: false,
+        }
+    }
+}
+
+/// The node transitions of one tree on their way to the recorder: named by
+/// definition path (with `prefix`), timed from `t0`, the vehicle time at
+/// which the tree's clock reads zero.
+pub(crate) struct Transitions {
+    def_paths: HashMap<u32, String>,
+    collector: VecCollector,
+    t0: u64,
+    prefix: String,
+}
+
+impl Transitions {
+    /// Observes `tree` when `record` (else [`Transitions::drain`] finds
+    /// nothing).
+    pub fn observe(tree: &mut Tree, record: bool, t0: u64, prefix: &str) -> Self {
+        let def_paths = tree
+            .nodes()
+            .iter()
+            .map(|n| (n.uid.0, n.def_path.to_string()))
+            .collect();
+        let collector = VecCollector::without_idle();
+        if record {
+            tree.add_observer(Box::new(collector.clone()));
+        }
+        Transitions {
+            def_paths,
+            collector,
+            t0,
+            prefix: prefix.to_string(),
+        }
+    }
+
+    /// Moves what was observed so far to `recorder`.
+    pub fn drain(&self, recorder: &Recorder) {
+        let recs = self.collector.take();
+        if !recs.is_empty() {
+            recorder.transitions(recs.into_iter().map(|r| TransitionRecord {
+                t_us: r.time_us + self.t0,
+                uid: r.uid,
+                path: format!(
+                    "{}{}",
+                    self.prefix,
+                    self.def_paths.get(&r.uid).cloned().unwrap_or(r.path)
+                ),
+                node_id: r.id,
+                from: r.from.as_str().to_string(),
+                to: r.to.as_str().to_string(),
+            }));
         }
     }
 }

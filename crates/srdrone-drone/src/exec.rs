@@ -4,13 +4,12 @@
 //! the vehicle crashes or the time limit passes.
 
 use std::cell::RefCell;
-use std::collections::HashMap;
 use std::path::PathBuf;
 use std::rc::Rc;
 
 use srdrone_bt::validate::Diagnostic;
-use srdrone_bt::{Factory, ManualClock, VecCollector};
-use srdrone_msg::{FlightHeader, FlightLog, Task, TransitionRecord, Vehicle};
+use srdrone_bt::{Factory, ManualClock};
+use srdrone_msg::{FlightHeader, FlightLog, Task, Vehicle};
 use srdrone_sim::{SimParams, SimVehicle};
 
 use crate::drone::DroneCtx;
@@ -219,15 +218,6 @@ pub fn fly_vehicle(
     );
     let clock = ManualClock::new();
     let mut tree = factory.build(&doc, None)?.with_manual_clock(clock.clone());
-    let def_paths: HashMap<u32, String> = tree
-        .nodes()
-        .iter()
-        .map(|n| (n.uid.0, n.def_path.to_string()))
-        .collect();
-    let collector = VecCollector::without_idle();
-    if cfg.record_transitions {
-        tree.add_observer(Box::new(collector.clone()));
-    }
     let mut header = cfg.header;
     header.schema_version = SCHEMA_VERSION;
     header.plan_xml = plan_xml.to_string();
@@ -239,19 +229,8 @@ pub fn fly_vehicle(
     let t0 = vehicle.borrow().time_us();
     let limit_us = t0 + (cfg.time_limit_s * 1e6) as u64;
     recorder.telemetry(sample(&*vehicle.borrow()));
-    let drain_transitions = |recorder: &Recorder| {
-        let recs = collector.take();
-        if !recs.is_empty() {
-            recorder.transitions(recs.into_iter().map(|r| TransitionRecord {
-                t_us: r.time_us + t0,
-                uid: r.uid,
-                path: def_paths.get(&r.uid).cloned().unwrap_or(r.path),
-                node_id: r.id,
-                from: r.from.as_str().to_string(),
-                to: r.to.as_str().to_string(),
-            }));
-        }
-    };
+    let transitions =
+        crate::control::Transitions::observe(&mut tree, cfg.record_transitions, t0, "");
     let rig = crate::control::Rig {
         vehicle: &vehicle,
         envelope: &envelope,
@@ -265,7 +244,7 @@ pub fn fly_vehicle(
         cfg.time_limit_s,
         &rig,
         &d,
-        drain_transitions,
+        |r: &Recorder| transitions.drain(r),
     );
     let mut crashed = end.crashed;
     if !crashed {

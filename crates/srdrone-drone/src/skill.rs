@@ -45,11 +45,11 @@
 //! ```
 
 use std::cell::RefCell;
-use std::collections::{BTreeMap, HashMap};
+use std::collections::BTreeMap;
 use std::rc::Rc;
 
-use srdrone_bt::{Factory, ManualClock, NodeStatus, Value, VecCollector};
-use srdrone_msg::{FlightHeader, FlightLog, LandedState, Pose, Task, TransitionRecord, Vehicle};
+use srdrone_bt::{Factory, ManualClock, NodeStatus, Value};
+use srdrone_msg::{FlightHeader, FlightLog, LandedState, Pose, Task, Vehicle};
 
 use crate::control::end_record;
 use crate::drone::DroneCtx;
@@ -225,33 +225,14 @@ impl SkillSession {
         }
         self.trees += 1;
         let prefix = format!("#{}", self.trees);
-        let def_paths: HashMap<u32, String> = tree
-            .nodes()
-            .iter()
-            .map(|n| (n.uid.0, n.def_path.to_string()))
-            .collect();
-        let collector = VecCollector::without_idle();
-        if self.record_transitions {
-            tree.add_observer(Box::new(collector.clone()));
-        }
         let first_action = self.recorder.action_count();
         let t_tree = self.vehicle.borrow().time_us();
-        let drain = |recorder: &Recorder| {
-            let recs = collector.take();
-            if !recs.is_empty() {
-                recorder.transitions(recs.into_iter().map(|r| TransitionRecord {
-                    t_us: r.time_us + t_tree,
-                    uid: r.uid,
-                    path: format!(
-                        "{prefix}{}",
-                        def_paths.get(&r.uid).cloned().unwrap_or(r.path)
-                    ),
-                    node_id: r.id,
-                    from: r.from.as_str().to_string(),
-                    to: r.to.as_str().to_string(),
-                }));
-            }
-        };
+        let transitions = crate::control::Transitions::observe(
+            &mut tree,
+            self.record_transitions,
+            t_tree,
+            &prefix,
+        );
         let rec = self.recorder.clone();
         let rig = crate::control::Rig {
             vehicle: &self.vehicle,
@@ -266,7 +247,7 @@ impl SkillSession {
             self.time_limit_s,
             &rig,
             &self.ctx,
-            drain,
+            |r: &Recorder| transitions.drain(r),
         );
         // a vehicle error ends the session like a crash
         let (status, reason, crashed, timed_out) = (
