@@ -30,7 +30,7 @@ const MIN_TRANSIT_M: f64 = 0.8;
 
 /// True when `position` / `yaw_deg` are at the task's start pose.
 pub fn at_start(position: Vec3, yaw_deg: f64, start: &Start) -> bool {
-    let d = (position.x - start.position.x).hypot(position.y - start.position.y);
+    let d = (position - start.position).norm_xy();
     d <= AT_START_M && heading_error(yaw_deg, start.yaw_deg) <= AT_START_DEG
 }
 
@@ -62,8 +62,7 @@ pub fn return_plan(
         return None;
     }
     let ground = start.position.z;
-    let on_start =
-        (position.x - start.position.x).hypot(position.y - start.position.y) <= AT_START_M;
+    let on_start = (position - start.position).norm_xy() <= AT_START_M;
     let airborne: Vec<Vec3> = flown
         .iter()
         .filter(|p| p.z - ground > AIRBORNE_M && p.is_finite())
@@ -71,7 +70,7 @@ pub fn return_plan(
         .collect();
     let ends_here = airborne
         .last()
-        .is_some_and(|p| (p.x - position.x).hypot(p.y - position.y) <= 1.0);
+        .is_some_and(|p| (*p - position).norm_xy() <= 1.0);
     let mut path: Vec<Vec3> = if ends_here && !on_start {
         let mut back = simplify(&airborne, SIMPLIFY_M);
         back.reverse();
@@ -83,7 +82,7 @@ pub fn return_plan(
     for p in &mut path {
         p.z = p.z.max(floor);
     }
-    let near = |p: &Vec3, q: Vec3| (p.x - q.x).hypot(p.y - q.y) <= AT_START_M;
+    let near = |p: &Vec3, q: Vec3| (*p - q).norm_xy() <= AT_START_M;
     // Climb straight up where the vehicle stands, to the altitude the last
     // flight came down from there; a straight transit flies at the last
     // flight's highest altitude.
@@ -202,6 +201,13 @@ fn segment_distance(p: Vec3, a: Vec3, b: Vec3) -> f64 {
 mod tests {
     use super::*;
 
+    /// The plan's FlyToCoordinates lines.
+    fn fly_lines(plan: &str) -> Vec<&str> {
+        plan.lines()
+            .filter(|l| l.contains("FlyToCoordinates"))
+            .collect()
+    }
+
     /// Densely sampled straight legs through `corners`.
     fn legs(corners: &[Vec3]) -> Vec<Vec3> {
         let mut out = Vec::new();
@@ -256,10 +262,7 @@ mod tests {
             0.3,
         )
         .unwrap();
-        let fly: Vec<&str> = plan
-            .lines()
-            .filter(|l| l.contains("FlyToCoordinates"))
-            .collect();
+        let fly = fly_lines(&plan);
         assert!(
             plan.contains("<TakeOff takeoff_target=\"4;0;1.2\"/>"),
             "{plan}"
@@ -284,10 +287,7 @@ mod tests {
             0.3,
         )
         .unwrap();
-        let fly: Vec<&str> = plan
-            .lines()
-            .filter(|l| l.contains("FlyToCoordinates"))
-            .collect();
+        let fly = fly_lines(&plan);
         assert_eq!(fly.len(), 1, "{plan}");
         assert!(fly[0].contains("\"0;0;1\""), "{plan}");
         assert!(plan.contains("takeoff_target=\"1;5;1\""), "{plan}");
@@ -309,10 +309,7 @@ mod tests {
             0.3,
         )
         .unwrap();
-        let fly: Vec<&str> = plan
-            .lines()
-            .filter(|l| l.contains("FlyToCoordinates"))
-            .collect();
+        let fly = fly_lines(&plan);
         assert_eq!(fly.len(), 1, "{plan}");
         assert!(fly[0].contains("\"0;0;0.8\""), "{plan}");
         // A profile floor above the transit minimum lifts every waypoint.
